@@ -1,0 +1,44 @@
+// A motion as a stream of frames, so that big files are read with flat memory.
+// Readers implement it; the pipeline and Motion consume it.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "keypose/core/error.hpp"
+#include "keypose/core/skeleton.hpp"
+
+namespace keypose {
+
+/// What is known about a motion before its frames are read.
+struct MotionHeader {
+  std::string file;             ///< Motion file path as given.
+  std::string skeleton_file;    ///< ASF path for AMC motions; empty for BVH.
+  std::string format;           ///< "bvh" or "asf/amc".
+  double frame_time = 0;        ///< Seconds per frame used for all times.
+  double frame_time_in_file = 0;///< As written in the file (BVH), 0 when the file has none (AMC).
+  std::string frame_rate_source;///< "file", "--fps" or "default (CMU 120 fps)".
+  std::optional<std::size_t> declared_frames;  ///< BVH `Frames:`; never trusted for allocation.
+  int first_frame_number = 0;   ///< Number the file gives its first frame (AMC counts from 1).
+
+  [[nodiscard]] double fps() const { return frame_time > 0 ? 1.0 / frame_time : 0; }
+};
+
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+
+  [[nodiscard]] virtual const Skeleton& skeleton() const = 0;
+  [[nodiscard]] virtual const MotionHeader& header() const = 0;
+
+  /// Reads the next frame's channel values (skeleton().channel_count() of them, in file units:
+  /// degrees or radians as the skeleton says). Returns false at the clean end of the data.
+  virtual Result<bool> read_frame(std::span<double> values) = 0;
+
+  /// Warnings gathered so far (header and frames read); the source keeps no copy.
+  virtual Warnings take_warnings() = 0;
+};
+
+}  // namespace keypose

@@ -1,0 +1,30 @@
+// The paper's signal: per frame, the 3x3 covariance of the J body points (divided by J)
+// and its determinant, the generalized variance (GV).
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace keypose {
+
+/// Symmetric 3x3 covariance: sigma_ab = (1/J) sum_j (p_aj - mean_a)(p_bj - mean_b).
+struct Covariance3 {
+  double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+};
+
+/// Covariance of `points` (J x 3 coordinates, J >= 1), with the paper's 1/J.
+/// Mean-centred in a first pass, so large translations do not cost precision.
+[[nodiscard]] Covariance3 covariance(std::span<const double> points);
+
+/// The determinant by the paper's expansion (its Eq. 2, the rule of Sarrus).
+[[nodiscard]] double determinant(const Covariance3& s);
+
+/// det(covariance(points)): the GV of one frame. Units: length^6.
+[[nodiscard]] double generalized_variance(std::span<const double> points);
+
+/// GV of every frame of a frames x J x 3 buffer.
+[[nodiscard]] std::vector<double> generalized_variance_curve(std::span<const double> frames,
+                                                             std::size_t points_per_frame);
+
+}  // namespace keypose
