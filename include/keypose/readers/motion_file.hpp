@@ -1,0 +1,37 @@
+// Opening any supported motion file: BVH, or AMC with its ASF.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "keypose/core/frame_source.hpp"
+#include "keypose/readers/asf_amc_reader.hpp"
+#include "keypose/readers/bvh_reader.hpp"
+
+namespace keypose {
+
+enum class MotionFormat { bvh, amc, asf, unknown };
+
+/// By extension (.bvh, .amc, .asf, any case), else by the first bytes of the file.
+[[nodiscard]] MotionFormat detect_motion_format(const std::string& path);
+
+/// The ASF of a CMU AMC by naming: "07_01.amc" pairs with "07.asf" in the same folder or its
+/// parent; failing that, the folder's only ASF. nullopt when nothing fits.
+[[nodiscard]] std::optional<std::string> find_asf_for_amc(const std::string& amc_path);
+
+struct MotionOpenOptions {
+  BvhOptions bvh;
+  AmcOptions amc;
+  std::string asf;  ///< Skeleton for an AMC; found by CMU naming when empty.
+  /// Frame rate for any format (--fps); copied into bvh/amc by open_motion.
+  std::optional<double> fps;
+};
+
+/// Opens `path` as a frame source. Warnings from the ASF go to `warnings`; the motion's own
+/// come from the source.
+[[nodiscard]] Result<std::unique_ptr<FrameSource>> open_motion(const std::string& path,
+                                                               const MotionOpenOptions& options,
+                                                               Warnings& warnings);
+
+}  // namespace keypose

@@ -1,0 +1,244 @@
+#include <charconv>
+#include <filesystem>
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+#include "keypose/readers/asf_amc_reader.hpp"
+#include "keypose/readers/frame_rate.hpp"
+
+namespace keypose {
+
+namespace {
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) {
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  }
+  return out;
+}
+
+bool parse_frame_number(std::string_view token, long long& number) {
+  if (token.empty() || token.front() < '0' || token.front() > '9') return false;
+  const auto [stop, ec] = std::from_chars(token.data(), token.data() + token.size(), number);
+  return ec == std::errc() && stop == token.data() + token.size();
+}
+
+class AmcSource final : public FrameSource {
+ public:
+  AmcSource(std::unique_ptr<TextScanner> scanner, AsfSkeleton asf, AmcOptions options)
+      : scanner_(std::move(scanner)), asf_(std::move(asf)), options_(options) {}
+
+  Status parse_header();
+  const Skeleton& skeleton() const override { return asf_.skeleton; }
+  const MotionHeader& header() const override { return header_; }
+  Result<bool> read_frame(std::span<double> values) override;
+  Warnings take_warnings() override { return std::move(warnings_); }
+
+ private:
+  struct Bone {
+    std::string name;
+    int first_channel = 0;
+    int count = 0;
+  };
+  int find_bone(std::string_view name);
+
+  std::unique_ptr<TextScanner> scanner_;
+  AsfSkeleton asf_;
+  AmcOptions options_;
+  MotionHeader header_;
+  Warnings warnings_;
+
+  std::vector<Bone> bones_;
+  std::unordered_map<std::string, int> by_name_;
+  std::vector<double> channel_scale_;  ///< Translations from file units to inches.
+  std::vector<int> previous_order_;    ///< Bone order of the last frame: a cheap first guess.
+  std::vector<int> current_order_;
+  std::vector<char> seen_;
+  std::optional<long long> pending_number_;
+  SourceLocation pending_where_;
+  long long last_number_ = 0;
+  std::size_t frames_read_ = 0;
+  bool warned_gap_ = false;
+  bool warned_missing_ = false;
+};
+
+Status AmcSource::parse_header() {
+  TextScanner& s = *scanner_;
+  if (Status st = s.check_text_start(); !st) return st;
+  header_.file = s.name();
+  header_.skeleton_file = asf_.file;
+  header_.format = "asf/amc";
+
+  Skeleton& sk = asf_.skeleton;
+  const double scale = 1.0 / asf_.length_unit;
+  channel_scale_.assign(sk.channel_count(), 1.0);
+  for (std::size_t c = 0; c < sk.channel_count(); ++c) {
+    if (is_position(sk.channels[c])) channel_scale_[c] = scale;
+  }
+  for (const Joint& j : sk.joints) {
+    if (j.is_end_point) continue;
+    by_name_.emplace(j.name, static_cast<int>(bones_.size()));
+    by_name_.emplace(lower(j.name), static_cast<int>(bones_.size()));
+    bones_.push_back({j.name, j.first_channel, j.channel_count});
+  }
+  seen_.assign(bones_.size(), 0);
+
+  std::optional<bool> amc_degrees;
+  for (;;) {
+    s.skip_space();
+    const int c = s.peek();
+    if (c < 0) break;
+    if (c == '#') {
+      s.skip_line();
+      continue;
+    }
+    const std::string_view t = s.token();
+    if (t.starts_with(':')) {
+      const std::string key = lower(t);
+      if (key == ":degrees") amc_degrees = true;
+      else if (key == ":radians") amc_degrees = false;
+      else if (key != ":fully-specified") warnings_.push_back({s.token_location(), fmt::format("unknown AMC keyword '{}' ignored", std::string(t))});
+      continue;
+    }
+    long long number = 0;
+    if (!parse_frame_number(t, number)) {
+      return s.error_at_token(fmt::format("expected a frame number, found '{}'", std::string(t.substr(0, 40))),
+                              "is this an AMC file?");
+    }
+    pending_number_ = number;
+    pending_where_ = s.token_location();
+    break;
+  }
+  if (amc_degrees && *amc_degrees != asf_.degrees) {
+    warnings_.push_back({SourceLocation{s.name(), 0, 0},
+                         fmt::format("the AMC says {} but the ASF says {}; using the AMC's", *amc_degrees ? ":DEGREES" : ":RADIANS",
+                                     asf_.degrees ? "deg" : "rad")});
+    sk.angle_to_radians = *amc_degrees ? degrees_to_radians : 1.0;
+  }
+  header_.first_frame_number = pending_number_ ? static_cast<int>(*pending_number_) : 1;
+
+  Result<FrameRate> rate = resolve_frame_rate(std::nullopt, options_.fps, amc_default_fps,
+                                              "default (AMC has no rate; CMU records at 120 fps)",
+                                              SourceLocation{s.name(), 0, 0}, warnings_);
+  if (!rate) return std::move(rate).error();
+  header_.frame_time = rate->frame_time;
+  header_.frame_rate_source = rate->source;
+  if (!options_.fps) {
+    // CMU's catalogue lists a few subjects at 60 fps; their AMC files cannot say so.
+    const std::string stem = std::filesystem::path(s.name()).stem().string();
+    if (stem.starts_with("93_") || stem.starts_with("79_")) {
+      warnings_.push_back({SourceLocation{s.name(), 0, 0},
+                           fmt::format("no frame rate given: using 120 fps, but CMU lists subject {} at 60 fps; "
+                                       "pass --fps 60 if this is CMU data", stem.substr(0, 2))});
+    }
+  }
+  return {};
+}
+
+int AmcSource::find_bone(std::string_view name) {
+  const std::size_t k = current_order_.size();
+  if (k < previous_order_.size() && bones_[previous_order_[k]].name == name) return previous_order_[k];
+  auto it = by_name_.find(std::string(name));
+  if (it == by_name_.end()) it = by_name_.find(lower(name));
+  return it == by_name_.end() ? -1 : it->second;
+}
+
+Result<bool> AmcSource::read_frame(std::span<double> values) {
+  if (!pending_number_) return false;
+  TextScanner& s = *scanner_;
+  const long long number = *pending_number_;
+  if (frames_read_ > 0) {
+    if (number <= last_number_) {
+      return make_error(ErrorKind::bad_input, pending_where_,
+                        fmt::format("frame number {} follows frame {}: frame numbers must increase", number, last_number_));
+    }
+    if (number != last_number_ + 1 && !warned_gap_) {
+      warnings_.push_back({pending_where_, fmt::format("frames {} to {} are missing; frames are used in file order",
+                                                       last_number_ + 1, number - 1)});
+      warned_gap_ = true;
+    }
+  }
+  last_number_ = number;
+  pending_number_.reset();
+  std::fill(values.begin(), values.end(), 0.0);
+  std::fill(seen_.begin(), seen_.end(), 0);
+  current_order_.clear();
+
+  for (;;) {
+    s.skip_space();
+    if (s.at_end()) break;
+    const std::string_view name = s.token();
+    long long next = 0;
+    if (parse_frame_number(name, next)) {
+      pending_number_ = next;
+      pending_where_ = s.token_location();
+      break;
+    }
+    const int b = find_bone(name);
+    if (b < 0) {
+      return s.error_at_token(fmt::format("frame {} names bone '{}', which {} does not define", number,
+                                          std::string(name.substr(0, 40)), asf_.file),
+                              "is this the right ASF file for this AMC?");
+    }
+    if (seen_[b]) {
+      return s.error_at_token(fmt::format("bone '{}' appears twice in frame {}", bones_[b].name, number));
+    }
+    seen_[b] = 1;
+    current_order_.push_back(b);
+    const Bone& bone = bones_[b];
+    for (int k = 0; k < bone.count; ++k) {
+      s.skip_blanks();
+      if (s.at_line_end()) {
+        return s.error_here(fmt::format("bone '{}' has {} value{} in frame {}, but its dof line in the ASF lists {}",
+                                        bone.name, k, k == 1 ? "" : "s", number, bone.count),
+                            "is this the right ASF file for this AMC?");
+      }
+      const std::string_view t = s.token();
+      double v = 0;
+      if (const NumberProblem p = parse_number(t, v); p != NumberProblem::none) {
+        return s.error_at_token(fmt::format("{} (bone '{}', frame {})", describe(p, t), bone.name, number));
+      }
+      const int channel = bone.first_channel + k;
+      values[channel] = v * channel_scale_[channel];
+    }
+    s.skip_blanks();
+    if (!s.at_line_end()) {
+      return s.error_here(fmt::format("bone '{}' has more than the {} value{} its dof line in the ASF lists (frame {})",
+                                      bone.name, bone.count, bone.count == 1 ? "" : "s", number),
+                          "is this the right ASF file for this AMC?");
+    }
+  }
+  if (!warned_missing_) {
+    for (std::size_t b = 0; b < bones_.size(); ++b) {
+      if (!seen_[b] && bones_[b].count > 0) {
+        warnings_.push_back({s.location(), fmt::format("frame {} has no line for bone '{}'; its values are taken as 0",
+                                                       number, bones_[b].name)});
+        warned_missing_ = true;
+        break;
+      }
+    }
+  }
+  previous_order_.swap(current_order_);
+  ++frames_read_;
+  return true;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<FrameSource>> open_amc(std::unique_ptr<TextScanner> scanner, AsfSkeleton skeleton,
+                                              const AmcOptions& options) {
+  auto source = std::make_unique<AmcSource>(std::move(scanner), std::move(skeleton), options);
+  if (Status st = source->parse_header(); !st) return std::move(st).error();
+  return std::unique_ptr<FrameSource>(std::move(source));
+}
+
+Result<std::unique_ptr<FrameSource>> open_amc(const std::string& amc_path, AsfSkeleton skeleton,
+                                              const AmcOptions& options) {
+  Result<std::unique_ptr<TextScanner>> scanner = TextScanner::open_file(amc_path);
+  if (!scanner) return std::move(scanner).error();
+  return open_amc(std::move(scanner).value(), std::move(skeleton), options);
+}
+
+}  // namespace keypose

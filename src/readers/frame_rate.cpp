@@ -1,0 +1,47 @@
+#include "keypose/readers/frame_rate.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace keypose {
+
+double snap_frame_time(double frame_time) {
+  if (!(frame_time > 0) || !std::isfinite(frame_time)) return frame_time;
+  const double fps = 1.0 / frame_time;
+  const double rounded = std::round(fps);
+  if (rounded >= 1 && std::abs(fps - rounded) <= 1e-4 * rounded) return 1.0 / rounded;
+  return frame_time;
+}
+
+Result<FrameRate> resolve_frame_rate(std::optional<double> file_frame_time,
+                                     std::optional<double> user_fps,
+                                     std::optional<double> fallback_fps,
+                                     const std::string& fallback_description,
+                                     const SourceLocation& where, Warnings& warnings) {
+  if (user_fps) {
+    if (!(*user_fps > 0) || !std::isfinite(*user_fps)) {
+      return make_error(ErrorKind::bad_usage, {}, fmt::format("--fps {} is not a positive rate", *user_fps));
+    }
+    const double frame_time = 1.0 / *user_fps;
+    if (file_frame_time && *file_frame_time > 0 &&
+        std::abs(snap_frame_time(*file_frame_time) - frame_time) > 1e-3 * frame_time) {
+      warnings.push_back({where, fmt::format("--fps {} overrides the file's Frame Time {} ({:.4g} fps)",
+                                             *user_fps, *file_frame_time, 1.0 / *file_frame_time)});
+    }
+    return FrameRate{frame_time, "--fps"};
+  }
+  if (file_frame_time) {
+    if (*file_frame_time > 0 && std::isfinite(*file_frame_time)) {
+      return FrameRate{snap_frame_time(*file_frame_time), "file"};
+    }
+    return make_error(ErrorKind::bad_input, where,
+                      fmt::format("Frame Time {} is not a positive duration", *file_frame_time),
+                      "give the frame rate with --fps RATE");
+  }
+  if (fallback_fps) return FrameRate{1.0 / *fallback_fps, fallback_description};
+  return make_error(ErrorKind::bad_input, where, "the file gives no frame rate",
+                    "give it with --fps RATE");
+}
+
+}  // namespace keypose

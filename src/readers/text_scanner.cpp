@@ -1,0 +1,333 @@
+#include "keypose/readers/text_scanner.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <algorithm>
+#include <cstring>
+#include <system_error>
+
+namespace keypose {
+
+namespace {
+
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
+
+bool equals_ignoring_case(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const char x = (a[i] >= 'A' && a[i] <= 'Z') ? static_cast<char>(a[i] - 'A' + 'a') : a[i];
+    if (x != b[i]) return false;
+  }
+  return true;
+}
+
+std::string shorten(std::string_view token) {
+  constexpr std::size_t limit = 40;
+  std::string out;
+  for (char c : token.substr(0, limit)) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      static const char hex[] = "0123456789abcdef";
+      out += "\\x";
+      out += hex[u >> 4];
+      out += hex[u & 15];
+    } else {
+      out += c;
+    }
+  }
+  if (token.size() > limit) out += "...";
+  return out;
+}
+
+/// The power of ten of a decimal number's leading digit ("123" 2, "0.05" -2, "1e-400" -400),
+/// saturated; for a number from_chars called out of range, negative means underflow.
+long long decimal_magnitude(std::string_view text) {
+  if (!text.empty() && text.front() == '-') text.remove_prefix(1);
+  const std::size_t e = text.find_first_of("eE");
+  long long exponent = 0;
+  if (e != std::string_view::npos) {
+    std::string_view digits = text.substr(e + 1);
+    const bool negative = !digits.empty() && digits.front() == '-';
+    if (!digits.empty() && (digits.front() == '-' || digits.front() == '+')) digits.remove_prefix(1);
+    for (char c : digits) exponent = std::min<long long>(exponent * 10 + (c - '0'), 1'000'000'000);
+    if (negative) exponent = -exponent;
+    text = text.substr(0, e);
+  }
+  const std::size_t point = std::min(text.find('.'), text.size());
+  const std::size_t first = text.find_first_not_of("0.");
+  if (first == std::string_view::npos) return -1;  // all zeros: no magnitude at all
+  const long long lead = first < point ? static_cast<long long>(point - first) - 1
+                                       : -static_cast<long long>(first - point);
+  return lead + exponent;
+}
+
+}  // namespace
+
+NumberProblem parse_number(std::string_view token, double& value) {
+  const char* p = token.data();
+  const char* const end = p + token.size();
+  if (p != end && *p == '+') {
+    ++p;
+    if (p != end && (*p == '+' || *p == '-')) return NumberProblem::not_a_number;
+  }
+  const char* body = (p != end && *p == '-') ? p + 1 : p;
+  if (body == end || !(is_digit(*body) || *body == '.')) {
+    const std::string_view word(body, static_cast<std::size_t>(end - body));
+    if (equals_ignoring_case(word, "nan") || equals_ignoring_case(word, "inf") ||
+        equals_ignoring_case(word, "infinity")) {
+      return NumberProblem::not_finite;
+    }
+    return NumberProblem::not_a_number;
+  }
+  const auto [stop, ec] = std::from_chars(p, end, value);
+  if (ec == std::errc::result_out_of_range) {
+    // Underflow is a zero, overflow an error: tell them apart by the decimal magnitude.
+    if (decimal_magnitude(std::string_view(p, static_cast<std::size_t>(stop - p))) < 0) {
+      value = (*p == '-') ? -0.0 : 0.0;
+    } else {
+      return NumberProblem::too_large;
+    }
+  } else if (ec != std::errc()) {
+    return NumberProblem::not_a_number;
+  }
+  if (stop != end) {
+    const char c = *stop;
+    if (c == ',') return NumberProblem::decimal_comma;
+    if (c == '#') return NumberProblem::not_finite;  // 1.#QNAN, 1.#INF, -1.#IND
+    if (c == '-' || c == '+' || c == '.' || is_digit(c)) return NumberProblem::glued;
+    return NumberProblem::not_a_number;
+  }
+  return NumberProblem::none;
+}
+
+std::string describe(NumberProblem problem, std::string_view token) {
+  const std::string t = "'" + shorten(token) + "'";
+  switch (problem) {
+    case NumberProblem::none: return "no problem";
+    case NumberProblem::not_a_number: return "expected a number, found " + t;
+    case NumberProblem::glued: return t + " holds two numbers with no space between them";
+    case NumberProblem::decimal_comma: return t + " uses a decimal comma; numbers need a decimal point";
+    case NumberProblem::not_finite: return t + " is not a finite number";
+    case NumberProblem::too_large: return t + " is too large for a double";
+    case NumberProblem::end_of_input: break;
+  }
+  return "expected a number, found the end of the file";
+}
+
+TextScanner::TextScanner(std::string name, int fd, std::size_t chunk_bytes)
+    : name_(std::move(name)), fd_(fd), buffer_(chunk_bytes + 1, '\0') {}
+
+TextScanner::~TextScanner() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+Result<std::unique_ptr<TextScanner>> TextScanner::open_file(const std::string& path,
+                                                            std::size_t chunk_bytes) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    return make_error(ErrorKind::io, SourceLocation{path, 0, 0},
+                      std::string("cannot open the file: ") + std::strerror(errno),
+                      "check the path and that the file is readable");
+  }
+  struct stat info {};
+  if (::fstat(fd, &info) == 0 && S_ISDIR(info.st_mode)) {
+    ::close(fd);
+    return make_error(ErrorKind::io, SourceLocation{path, 0, 0}, "this is a folder, not a file");
+  }
+  std::unique_ptr<TextScanner> scanner(new TextScanner(path, fd, chunk_bytes < 64 ? 64 : chunk_bytes));
+  if (S_ISREG(info.st_mode)) scanner->size_hint_ = static_cast<std::uint64_t>(info.st_size);
+  return scanner;
+}
+
+std::unique_ptr<TextScanner> TextScanner::from_memory(std::string_view text, std::string name) {
+  std::unique_ptr<TextScanner> scanner(new TextScanner(std::move(name), -1, text.size()));
+  std::memcpy(scanner->buffer_.data(), text.data(), text.size());
+  scanner->end_ = text.size();
+  scanner->buffer_[scanner->end_] = '\0';
+  scanner->size_hint_ = text.size();
+  scanner->eof_ = true;
+  return scanner;
+}
+
+bool TextScanner::refill(std::size_t& keep_from) {
+  if (eof_) return false;
+  const std::size_t keep = end_ - keep_from;
+  if (keep_from > 0) {
+    std::memmove(buffer_.data(), buffer_.data() + keep_from, keep);
+    buffer_offset_ += keep_from;
+    pos_ -= keep_from;
+    end_ = keep;
+    keep_from = 0;
+  }
+  if (end_ + 1 >= buffer_.size()) buffer_.resize(buffer_.size() * 2);  // one token longer than a chunk
+  ssize_t got;
+  do {
+    got = ::read(fd_, buffer_.data() + end_, buffer_.size() - 1 - end_);
+  } while (got < 0 && errno == EINTR);
+  if (got <= 0) {
+    // A read error ends the input like EOF; the reader then reports what is missing.
+    eof_ = true;
+    buffer_[end_] = '\0';
+    return false;
+  }
+  end_ += static_cast<std::size_t>(got);
+  buffer_[end_] = '\0';
+  return true;
+}
+
+int TextScanner::peek() {
+  if (pos_ == end_) {
+    std::size_t keep = pos_;
+    if (!refill(keep)) return -1;
+  }
+  return static_cast<unsigned char>(buffer_[pos_]);
+}
+
+bool TextScanner::at_end() { return peek() < 0; }
+
+bool TextScanner::at_line_end() {
+  const int c = peek();
+  return c < 0 || c == '\n' || c == '\r';
+}
+
+Status TextScanner::check_text_start() {
+  if (at_end()) {
+    return make_error(ErrorKind::bad_input, SourceLocation{name_, 0, 0}, "the file is empty");
+  }
+  // The first chunk is in the buffer now; look at up to 4 KiB of it.
+  const std::string_view head(buffer_.data() + pos_, std::min<std::size_t>(end_ - pos_, 4096));
+  if (head.starts_with("\xFF\xFE") || head.starts_with("\xFE\xFF") ||
+      head.starts_with(std::string_view("\x00\x00\xFE\xFF", 4))) {
+    return make_error(ErrorKind::bad_input, SourceLocation{name_, 1, 1},
+                      "the file is UTF-16 or UTF-32 text",
+                      "convert it to UTF-8 (for example: iconv -f UTF-16 -t UTF-8)");
+  }
+  if (head.find('\0') != std::string_view::npos) {
+    return make_error(ErrorKind::bad_input, SourceLocation{name_, 1, 1},
+                      "the file holds binary data (NUL bytes), not text",
+                      "is this the right file? UTF-16 text without a byte order mark also looks like this");
+  }
+  if (head.starts_with("\xEF\xBB\xBF")) {
+    pos_ += 3;
+    line_start_ = buffer_offset_ + pos_;
+  }
+  return {};
+}
+
+int TextScanner::skip_space() {
+  int breaks = 0;
+  for (;;) {
+    const char c = buffer_[pos_];
+    if (c == ' ' || c == '\t' || c == '\v' || c == '\f') {
+      ++pos_;
+    } else if (c == '\n') {
+      ++pos_;
+      new_line();
+      ++breaks;
+    } else if (c == '\r') {
+      ++pos_;
+      if (peek() == '\n') ++pos_;
+      new_line();
+      ++breaks;
+    } else if (c == '\0' && pos_ == end_) {
+      std::size_t keep = pos_;
+      if (!refill(keep)) return breaks;
+    } else {
+      return breaks;
+    }
+  }
+}
+
+void TextScanner::skip_blanks() {
+  for (;;) {
+    const char c = buffer_[pos_];
+    if (c == ' ' || c == '\t' || c == '\v' || c == '\f') {
+      ++pos_;
+    } else if (c == '\0' && pos_ == end_) {
+      std::size_t keep = pos_;
+      if (!refill(keep)) return;
+    } else {
+      return;
+    }
+  }
+}
+
+void TextScanner::skip_line() {
+  for (;;) {
+    const int c = peek();
+    if (c < 0) return;
+    ++pos_;
+    if (c == '\n') {
+      new_line();
+      return;
+    }
+    if (c == '\r') {
+      if (peek() == '\n') ++pos_;
+      new_line();
+      return;
+    }
+  }
+}
+
+std::string_view TextScanner::token(bool braces) {
+  mark_token();
+  std::size_t start = pos_;
+  for (;;) {
+    const char c = buffer_[pos_];
+    if (c == '\0') {
+      if (pos_ == end_ && refill(start)) continue;
+      break;  // end of input, or a NUL byte: the caller sees a token it cannot use
+    }
+    if (is_space(c)) break;
+    if (braces && (c == '{' || c == '}')) {
+      if (pos_ == start) ++pos_;
+      break;
+    }
+    ++pos_;
+  }
+  return {buffer_.data() + start, pos_ - start};
+}
+
+NumberProblem TextScanner::next_number(double& value, int& line_breaks) {
+  line_breaks = skip_space();
+  const std::string_view t = token(false);
+  last_number_token_ = t;
+  if (t.empty()) return at_end() ? NumberProblem::end_of_input : NumberProblem::not_a_number;
+  return parse_number(t, value);
+}
+
+std::string_view TextScanner::rest_of_line() {
+  mark_token();
+  std::size_t start = pos_;
+  for (;;) {
+    const char c = buffer_[pos_];
+    if (c == '\0') {
+      if (pos_ == end_ && refill(start)) continue;
+      break;
+    }
+    if (c == '\n' || c == '\r') break;
+    ++pos_;
+  }
+  std::size_t stop = pos_;
+  while (stop > start && (buffer_[stop - 1] == ' ' || buffer_[stop - 1] == '\t')) --stop;
+  return {buffer_.data() + start, stop - start};
+}
+
+SourceLocation TextScanner::location() const {
+  return {name_, line_, static_cast<int>(buffer_offset_ + pos_ - line_start_ + 1)};
+}
+
+Error TextScanner::error_here(std::string message, std::string hint) const {
+  return make_error(ErrorKind::bad_input, location(), std::move(message), std::move(hint));
+}
+
+Error TextScanner::error_at_token(std::string message, std::string hint) const {
+  return make_error(ErrorKind::bad_input, token_location(), std::move(message), std::move(hint));
+}
+
+}  // namespace keypose
