@@ -1,0 +1,14 @@
+add_library(keypose_cli_support STATIC
+  extraction_options.cpp
+  input_options.cpp
+  output.cpp
+  report_table.cpp
+  command_curve.cpp
+  command_extract.cpp
+  command_info.cpp
+)
+target_link_libraries(keypose_cli_support PUBLIC keypose_io keypose_readers CLI11::CLI11 fmt::fmt
+                                          PRIVATE keypose_warnings)
+
+add_executable(keypose main.cpp)
+target_link_libraries(keypose PRIVATE keypose_cli_support keypose_warnings)

@@ -1,0 +1,54 @@
+// keypose curve: GV per frame as CSV, optionally with the 16 body points.
+#include "commands.hpp"
+#include "extraction_options.hpp"
+#include "input_options.hpp"
+#include "output.hpp"
+
+namespace keypose::cli {
+
+namespace {
+
+struct CurveCommand {
+  std::string file;
+  std::string output;
+  bool with_points = false;
+  InputOptions input;
+  ExtractionOptions extraction;
+
+  int run() const {
+    if (!output.empty() && output != "-" && !output.ends_with(".csv")) {
+      return fail(make_error(ErrorKind::bad_usage, {}, "curve writes CSV: name the output .csv"));
+    }
+    Result<MotionAnalysis> analysis = load_motion(file, input, with_points);
+    if (!analysis) return fail(analysis.error());
+    print_warnings(analysis->warnings);
+    const GvKeyposeSettings settings = extraction.settings();
+    const std::vector<double> smoothed =
+        gv_extrema_signal(analysis->gv, analysis->first_frame, analysis->header.frame_time, settings);
+    Json preamble;
+    const Json report = analysis_json(*analysis);
+    preamble["source"] = report["source"];
+    preamble["frames"] = report["frames"];
+    preamble["skipped_frames"] = report["skipped_frames"]["frames"].dump();
+    preamble["body_points"] = report["body_points"]["convention"];
+    preamble["smoothed_ln_gv"] = extraction.settings_json();
+    preamble["input"] = input.settings_json();
+    if (Status st = emit(output, curve_csv(*analysis, smoothed, with_points, preamble)); !st) return fail(st.error());
+    return exit_ok;
+  }
+};
+
+}  // namespace
+
+void add_curve_command(CLI::App& app, CommandRunner& selected) {
+  auto command = std::make_shared<CurveCommand>();
+  CLI::App* sub = app.add_subcommand("curve", "Write GV per frame (time, GV, ln GV, smoothed ln GV) as CSV");
+  sub->add_option("FILE", command->file, "Motion file: .bvh, or .amc with its ASF")->required();
+  sub->add_option("-o,--output", command->output, "Write here (.csv) instead of standard output");
+  sub->add_flag("--points", command->with_points, "Add x, y, z of every body point (world coordinates)");
+  command->input.add_to(*sub);
+  command->extraction.add_to(*sub);
+  sub->callback([command, &selected] { selected = [command] { return command->run(); }; });
+}
+
+}  // namespace keypose::cli

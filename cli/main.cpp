@@ -1,0 +1,52 @@
+// keypose: keyposes of motion-capture recordings from the generalized variance of body points.
+#include <csignal>
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+#include "keypose/io/atomic_file.hpp"
+#include "output.hpp"
+
+namespace {
+
+extern "C" void on_interrupt(int signal) {
+  // Nothing half-written may stay behind: drop temporary outputs, then die of the signal.
+  keypose::remove_temporary_files_now();
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+
+  CLI::App app{"keypose: find the keyposes of a motion-capture recording (BVH, ASF/AMC) at the extrema of the\n"
+               "generalized variance of 16 body points (Kondo, Miura, Matsuo, Tajima), and measure them."};
+  app.name("keypose");
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "keypose 0.1.0");
+  keypose::cli::CommandRunner selected;
+  keypose::cli::add_extract_command(app, selected);
+  keypose::cli::add_curve_command(app, selected);
+  keypose::cli::add_info_command(app, selected);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::printf("%s", app.help().c_str());
+    return keypose::cli::exit_ok;
+  } catch (const CLI::CallForAllHelp&) {
+    std::printf("%s", app.help("", CLI::AppFormatMode::All).c_str());
+    return keypose::cli::exit_ok;
+  } catch (const CLI::CallForVersion&) {
+    std::printf("%s\n", app.version().c_str());
+    return keypose::cli::exit_ok;
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "keypose: error: %s\n  hint: run 'keypose --help' or 'keypose COMMAND --help'\n", e.what());
+    return keypose::cli::exit_bad_usage;
+  }
+  return selected ? selected() : keypose::cli::exit_bad_usage;
+}

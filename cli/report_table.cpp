@@ -1,0 +1,48 @@
+#include "report_table.hpp"
+
+#include <fmt/format.h>
+
+namespace keypose::cli {
+
+std::string describe_settings(const GvKeyposeSettings& s) {
+  const std::string kinds = s.selection == ExtremaSelection::maxima   ? "maxima"
+                            : s.selection == ExtremaSelection::minima ? "minima"
+                                                                      : "minima and maxima";
+  if (s.is_literal()) return "GV " + kinds + ", literal (every extremum of the raw GV)";
+  std::string out = "GV " + kinds;
+  out += s.smoothing_sigma_seconds > 0 ? fmt::format(", Gaussian sigma {:g} s on ln GV", s.smoothing_sigma_seconds)
+                                       : std::string(", no smoothing");
+  out += s.min_prominence > 0 ? fmt::format(", min prominence {:g}", s.min_prominence) : std::string(", no prominence limit");
+  return out;
+}
+
+std::string motion_summary(const MotionAnalysis& a) {
+  const MotionHeader& h = a.header;
+  std::string out = fmt::format("{}  ({}{})\n", h.file, h.format, h.skeleton_file.empty() ? "" : ", skeleton " + h.skeleton_file);
+  out += fmt::format("  frames     {} at {:g} fps ({}), {:.3f} s; frame indices count from 0\n", a.frame_count, h.fps(),
+                     h.frame_rate_source, static_cast<double>(a.frame_count) * h.frame_time);
+  out += a.first_frame == 0 ? std::string("  skipped    none\n")
+                            : fmt::format("  skipped    frames 0..{}: {}\n", a.first_frame - 1, a.skip_reason);
+  int substituted = 0;
+  for (const MappedPoint& p : a.mapping.points) substituted += p.source == MappingSource::substituted ? 1 : 0;
+  out += fmt::format("  points     {} of 16 ({}){}\n", a.point_count(), a.mapping.convention,
+                     substituted ? fmt::format(", {} substituted", substituted) : std::string());
+  return out;
+}
+
+std::string keypose_table(const MotionAnalysis& analysis, std::span<const Keypose> keyposes,
+                          const std::string& settings_line) {
+  std::string out = motion_summary(analysis);
+  out += "  method     " + settings_line + "\n";
+  out += fmt::format("  keyposes   {}\n\n", keyposes.size());
+  if (keyposes.empty()) return out;
+  out += fmt::format("  {:>3}  {:>7}  {:>9}  {:<4}  {:>12}  {:>10}\n", "#", "frame", "time (s)", "kind", "GV", "prominence");
+  for (std::size_t i = 0; i < keyposes.size(); ++i) {
+    const Keypose& k = keyposes[i];
+    out += fmt::format("  {:>3}  {:>7}  {:>9.3f}  {:<4}  {:>12.5g}  {:>10.3f}\n", i + 1, k.frame, k.time,
+                       std::string(to_string(k.kind)), k.gv, k.prominence);
+  }
+  return out;
+}
+
+}  // namespace keypose::cli

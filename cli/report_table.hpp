@@ -1,0 +1,22 @@
+// Human-readable summaries for the terminal.
+#pragma once
+
+#include <span>
+#include <string>
+
+#include "keypose/core/gv_keyposes.hpp"
+#include "keypose/core/motion_analysis.hpp"
+
+namespace keypose::cli {
+
+/// One line: "GV maxima, Gaussian sigma 0.05 s on ln GV, min prominence 0.02".
+[[nodiscard]] std::string describe_settings(const GvKeyposeSettings& settings);
+
+/// Source, rate, skipped frames, mapping and settings, then one row per keypose.
+[[nodiscard]] std::string keypose_table(const MotionAnalysis& analysis, std::span<const Keypose> keyposes,
+                                        const std::string& settings_line);
+
+/// The lines about the file shared by the table and `info`.
+[[nodiscard]] std::string motion_summary(const MotionAnalysis& analysis);
+
+}  // namespace keypose::cli

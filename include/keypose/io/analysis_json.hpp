@@ -1,0 +1,37 @@
+// JSON and CSV forms of analyses and keyposes. The format is documented in README.md
+// ("Output format"); tests/io/analysis_json_test.cpp pins its keys.
+#pragma once
+
+#include <span>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "keypose/core/gv_keyposes.hpp"
+#include "keypose/core/motion_analysis.hpp"
+
+namespace keypose {
+
+using Json = nlohmann::ordered_json;
+
+/// Version of the output format; bumped when a key changes meaning.
+inline constexpr int output_format_version = 1;
+
+/// "source", "frames", "skipped_frames", "body_points" and "warnings" of an analysis.
+[[nodiscard]] Json analysis_json(const MotionAnalysis& analysis);
+[[nodiscard]] Json keyposes_json(std::span<const Keypose> keyposes);
+[[nodiscard]] Json warnings_json(const Warnings& warnings);
+
+/// CSV of keyposes: "frame,time_s,kind,gv,prominence", after "# key: value" lines that
+/// record the source and settings (readers such as pandas skip them with comment='#').
+[[nodiscard]] std::string keyposes_csv(std::span<const Keypose> keyposes, const Json& preamble);
+
+/// CSV of the curve: frame, time, GV, ln GV, whether the frame is skipped; with
+/// `with_points` also x, y, z of every body point.
+[[nodiscard]] std::string curve_csv(const MotionAnalysis& analysis, std::span<const double> smoothed_log_gv,
+                                    bool with_points, const Json& preamble);
+
+/// A double as the shortest text that reads back to the same value.
+[[nodiscard]] std::string format_double(double value);
+
+}  // namespace keypose

@@ -1,0 +1,137 @@
+#include "keypose/io/analysis_json.hpp"
+
+#include <charconv>
+
+namespace keypose {
+
+namespace {
+
+void flatten(const Json& value, const std::string& prefix, std::string& out) {
+  if (value.is_object()) {
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      flatten(it.value(), prefix.empty() ? it.key() : prefix + "." + it.key(), out);
+    }
+    return;
+  }
+  out += "# " + prefix + ": ";
+  out += value.is_string() ? value.get<std::string>() : value.dump();
+  out += '\n';
+}
+
+}  // namespace
+
+std::string format_double(double value) {
+  char text[64];
+  const auto result = std::to_chars(text, text + sizeof text, value);
+  return std::string(text, result.ptr);
+}
+
+Json warnings_json(const Warnings& warnings) {
+  Json out = Json::array();
+  for (const Warning& w : warnings) out.push_back(w.to_string());
+  return out;
+}
+
+Json analysis_json(const MotionAnalysis& analysis) {
+  const MotionHeader& h = analysis.header;
+  Json source;
+  source["file"] = h.file;
+  source["format"] = h.format;
+  if (!h.skeleton_file.empty()) source["skeleton_file"] = h.skeleton_file;
+  source["length_unit"] = analysis.skeleton.length_unit;
+
+  Json frames;
+  frames["count"] = analysis.frame_count;
+  frames["index_base"] = 0;
+  frames["frame_time"] = h.frame_time;
+  frames["fps"] = h.fps();
+  frames["frame_rate_source"] = h.frame_rate_source;
+  if (h.frame_time_in_file > 0) frames["frame_time_in_file"] = h.frame_time_in_file;
+  if (h.declared_frames) frames["declared_in_file"] = *h.declared_frames;
+  if (h.format == "asf/amc") frames["first_frame_number_in_file"] = h.first_frame_number;
+
+  Json skipped;
+  Json list = Json::array();
+  for (std::size_t f = 0; f < analysis.first_frame; ++f) list.push_back(f);
+  skipped["frames"] = list;
+  skipped["reason"] = analysis.skip_reason;
+
+  Json points;
+  points["convention"] = analysis.mapping.convention;
+  points["count"] = analysis.point_count();
+  Json mapped = Json::array();
+  for (const MappedPoint& p : analysis.mapping.points) {
+    Json m;
+    m["point"] = std::string(body_point_name(p.target));
+    m["joint"] = p.joint >= 0 ? Json(p.joint_name) : Json(nullptr);
+    m["source"] = std::string(to_string(p.source));
+    if (!p.note.empty()) m["note"] = p.note;
+    mapped.push_back(std::move(m));
+  }
+  points["mapping"] = std::move(mapped);
+
+  Json out;
+  out["format_version"] = output_format_version;
+  out["source"] = std::move(source);
+  out["frames"] = std::move(frames);
+  out["skipped_frames"] = std::move(skipped);
+  out["body_points"] = std::move(points);
+  out["warnings"] = warnings_json(analysis.warnings);
+  return out;
+}
+
+Json keyposes_json(std::span<const Keypose> keyposes) {
+  Json out = Json::array();
+  for (const Keypose& k : keyposes) {
+    Json j;
+    j["frame"] = k.frame;
+    j["time"] = k.time;
+    j["kind"] = std::string(to_string(k.kind));
+    j["gv"] = k.gv;
+    j["prominence"] = k.prominence;
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
+std::string keyposes_csv(std::span<const Keypose> keyposes, const Json& preamble) {
+  std::string out;
+  flatten(preamble, "", out);
+  out += "frame,time_s,kind,gv,prominence\n";
+  for (const Keypose& k : keyposes) {
+    out += std::to_string(k.frame) + ',' + format_double(k.time) + ',' + std::string(to_string(k.kind)) + ',' +
+           format_double(k.gv) + ',' + format_double(k.prominence) + '\n';
+  }
+  return out;
+}
+
+std::string curve_csv(const MotionAnalysis& analysis, std::span<const double> smoothed_log_gv, bool with_points,
+                      const Json& preamble) {
+  std::string out;
+  flatten(preamble, "", out);
+  out += "frame,time_s,gv,ln_gv,smoothed_ln_gv,skipped";
+  if (with_points) {
+    for (BodyPoint p : analysis.points) {
+      const std::string name(body_point_name(p));
+      out += ',' + name + "_x," + name + "_y," + name + "_z";
+    }
+  }
+  out += '\n';
+  const std::vector<double> log_gv = log_generalized_variance(analysis.gv);
+  const std::size_t kept = analysis.frame_count - analysis.first_frame;
+  for (std::size_t f = 0; f < analysis.frame_count; ++f) {
+    out += std::to_string(f) + ',' + format_double(analysis.time(f)) + ',' + format_double(analysis.gv[f]) + ',' +
+           format_double(log_gv[f]) + ',';
+    if (f >= analysis.first_frame && smoothed_log_gv.size() == kept) {
+      out += format_double(smoothed_log_gv[f - analysis.first_frame]);
+    }
+    out += f < analysis.first_frame ? ",1" : ",0";
+    if (with_points) {
+      for (double v : analysis.frame_points(f)) out += ',' + format_double(v);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace keypose

@@ -1,0 +1,99 @@
+#include "keypose/io/atomic_file.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <array>
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+namespace keypose {
+
+namespace {
+
+// Temporary files in flight, kept in fixed storage so a signal handler can remove them
+// without allocating or locking.
+constexpr std::size_t slot_count = 64;
+constexpr std::size_t path_capacity = 4096;
+struct Slot {
+  std::atomic<int> state{0};  // 0 free, 1 being filled, 2 holds a path
+  char path[path_capacity];
+};
+std::array<Slot, slot_count> slots;
+
+int claim_slot(const std::string& path) {
+  if (path.size() + 1 > path_capacity) return -1;
+  for (std::size_t i = 0; i < slot_count; ++i) {
+    int expected = 0;
+    if (slots[i].state.compare_exchange_strong(expected, 1)) {
+      std::memcpy(slots[i].path, path.c_str(), path.size() + 1);
+      slots[i].state.store(2);
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+void release_slot(int slot) {
+  if (slot >= 0) slots[static_cast<std::size_t>(slot)].state.store(0);
+}
+
+Error io_error(const std::string& path, const std::string& what) {
+  return make_error(ErrorKind::io, SourceLocation{path, 0, 0}, what + ": " + std::strerror(errno),
+                    "check that the folder exists, is writable and has free space");
+}
+
+}  // namespace
+
+void remove_temporary_files_now() {
+  for (Slot& slot : slots) {
+    if (slot.state.load() == 2) ::unlink(slot.path);
+  }
+}
+
+Status write_file_atomically(const std::string& path, std::string_view content) {
+  const std::filesystem::path target(path);
+  const std::filesystem::path folder = target.parent_path().empty() ? "." : target.parent_path();
+  std::string temp = (folder / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
+  const int fd = ::mkstemp(temp.data());
+  if (fd < 0) return io_error(path, "cannot create a temporary file next to the output");
+  const int slot = claim_slot(temp);
+  auto fail = [&](const std::string& what) -> Status {
+    Error e = io_error(path, what);
+    ::close(fd);
+    ::unlink(temp.c_str());
+    release_slot(slot);
+    return e;
+  };
+  ::fchmod(fd, 0644);
+  const char* data = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t wrote = ::write(fd, data, left);
+    if (wrote < 0) {
+      if (errno == EINTR) continue;
+      return fail("cannot write the output");
+    }
+    data += wrote;
+    left -= static_cast<std::size_t>(wrote);
+  }
+  if (::fsync(fd) != 0) return fail("cannot flush the output to disk");
+  if (::close(fd) != 0) {
+    ::unlink(temp.c_str());
+    release_slot(slot);
+    return io_error(path, "cannot close the output");
+  }
+  if (::rename(temp.c_str(), path.c_str()) != 0) {
+    Error e = io_error(path, "cannot move the output into place");
+    ::unlink(temp.c_str());
+    release_slot(slot);
+    return e;
+  }
+  release_slot(slot);
+  return {};
+}
+
+}  // namespace keypose
