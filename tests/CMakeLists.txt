@@ -1,0 +1,45 @@
+include(GoogleTest)
+
+# One test program per layer; test files mirror the source tree.
+function(keypose_add_test_program name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main keypose_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_features(${name} PRIVATE cxx_std_20)
+  target_compile_definitions(${name} PRIVATE KEYPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             KEYPOSE_BINARY="$<TARGET_FILE:keypose>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+keypose_add_test_program(core_tests
+  core/body_points_test.cpp
+  core/extrema_test.cpp
+  core/forward_kinematics_test.cpp
+  core/generalized_variance_test.cpp
+  core/gv_keyposes_test.cpp
+  core/rest_pose_test.cpp
+  core/smoothing_test.cpp
+)
+target_link_libraries(core_tests PRIVATE keypose_core)
+
+keypose_add_test_program(reader_tests
+  readers/asf_amc_reader_test.cpp
+  readers/bvh_reader_test.cpp
+  readers/cmu_corpus_test.cpp
+  readers/cross_format_test.cpp
+  readers/mapping_file_test.cpp
+  readers/text_scanner_test.cpp
+)
+target_link_libraries(reader_tests PRIVATE keypose_readers)
+
+keypose_add_test_program(io_tests
+  io/analysis_json_test.cpp
+  io/atomic_file_test.cpp
+)
+target_link_libraries(io_tests PRIVATE keypose_io keypose_readers)
+
+keypose_add_test_program(cli_tests
+  cli/cli_test.cpp
+)
+target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(cli_tests keypose)
