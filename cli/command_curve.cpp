@@ -1,5 +1,6 @@
 // keypose curve: GV per frame as CSV, optionally with the 16 body points.
 #include "commands.hpp"
+#include "keypose/methods/gv_method.hpp"
 #include "extraction_options.hpp"
 #include "input_options.hpp"
 #include "output.hpp"
@@ -22,7 +23,7 @@ struct CurveCommand {
     Result<MotionAnalysis> analysis = load_motion(file, input, with_points);
     if (!analysis) return fail(analysis.error());
     print_warnings(analysis->warnings);
-    const GvKeyposeSettings settings = extraction.settings();
+    const GvKeyposeSettings settings = extraction.gv_settings();
     const std::vector<double> smoothed =
         gv_extrema_signal(analysis->gv, analysis->first_frame, analysis->header.frame_time, settings);
     Json preamble;
@@ -31,7 +32,7 @@ struct CurveCommand {
     preamble["frames"] = report["frames"];
     preamble["skipped_frames"] = report["skipped_frames"]["frames"].dump();
     preamble["body_points"] = report["body_points"]["convention"];
-    preamble["smoothed_ln_gv"] = extraction.settings_json();
+    preamble["smoothed_ln_gv"] = GvMethod(settings).settings();
     preamble["input"] = input.settings_json();
     if (Status st = emit(output, curve_csv(*analysis, smoothed, with_points, preamble)); !st) return fail(st.error());
     return exit_ok;
@@ -47,7 +48,7 @@ void add_curve_command(CLI::App& app, CommandRunner& selected) {
   sub->add_option("-o,--output", command->output, "Write here (.csv) instead of standard output");
   sub->add_flag("--points", command->with_points, "Add x, y, z of every body point (world coordinates)");
   command->input.add_to(*sub);
-  command->extraction.add_to(*sub);
+  command->extraction.add_to(*sub, false);
   sub->callback([command, &selected] { selected = [command] { return command->run(); }; });
 }
 

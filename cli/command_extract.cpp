@@ -21,20 +21,21 @@ struct ExtractCommand {
   int run() const {
     Result<OutputFormat> chosen = choose_format(format, output);
     if (!chosen) return fail(chosen.error());
-    Result<MotionAnalysis> analysis = load_motion(file, input, false);
+    Result<std::unique_ptr<KeyposeMethod>> method = extraction.make();
+    if (!method) return fail(method.error());
+    Result<MotionAnalysis> analysis = load_motion(file, input, (*method)->needs_body_points());
     if (!analysis) return fail(analysis.error());
     print_warnings(analysis->warnings);
-
-    const GvKeyposeSettings settings = extraction.settings();
-    const std::vector<Keypose> keyposes =
-        extract_gv_keyposes(analysis->gv, analysis->first_frame, analysis->header.frame_time, settings);
+    Result<std::vector<Keypose>> keyposes = (*method)->extract(*analysis, {});
+    if (!keyposes) return fail(keyposes.error());
 
     Json report = analysis_json(*analysis);
-    Json all_settings = extraction.settings_json();
+    Json all_settings = (*method)->settings();
     all_settings["input"] = input.settings_json();
     report["settings"] = all_settings;
-    report["keyposes"] = keyposes_json(keyposes);
+    report["keyposes"] = keyposes_json(*keyposes);
 
+    const std::string table = keypose_table(*analysis, *keyposes, describe(**method));
     std::string content;
     switch (*chosen) {
       case OutputFormat::json: content = report.dump(2) + "\n"; break;
@@ -45,14 +46,14 @@ struct ExtractCommand {
         preamble["skipped_frames"] = report["skipped_frames"]["frames"].dump();
         preamble["body_points"] = report["body_points"]["convention"];
         preamble["settings"] = all_settings;
-        content = keyposes_csv(keyposes, preamble);
+        content = keyposes_csv(*keyposes, preamble);
         break;
       }
-      case OutputFormat::table: content = keypose_table(*analysis, keyposes, describe_settings(settings)); break;
+      case OutputFormat::table: content = table; break;
     }
     if (Status st = emit(output, content); !st) return fail(st.error());
     if (!output.empty() && output != "-" && stdout_is_terminal() && *chosen != OutputFormat::table) {
-      std::fputs(keypose_table(*analysis, keyposes, describe_settings(settings)).c_str(), stdout);
+      std::fputs(table.c_str(), stdout);
       std::printf("written: %s\n", output.c_str());
     }
     return exit_ok;

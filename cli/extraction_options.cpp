@@ -2,43 +2,59 @@
 
 namespace keypose::cli {
 
+namespace {
+
 ExtremaSelection parse_selection(const std::string& mode) {
   if (mode == "min") return ExtremaSelection::minima;
   if (mode == "both") return ExtremaSelection::both;
   return ExtremaSelection::maxima;
 }
 
-void ExtractionOptions::add_to(CLI::App& command) {
-  command.add_option("--mode", mode, "Keyposes at GV maxima (the paper's best), minima, or both")
-      ->check(CLI::IsMember({"max", "min", "both"}))
-      ->default_str("max");
-  CLI::Option* literal_flag = command.add_flag("--literal", literal,
-                   "The paper's literal method: every local extremum of the raw GV, no smoothing, no prominence");
-  command.add_option("--smooth", smooth_seconds, "Gaussian smoothing of ln GV, sigma in seconds (0 = off)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str()
-      ->excludes(literal_flag);
-  command.add_option("--min-prominence", min_prominence, "Minimum prominence of an extremum in ln GV (0 = off)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str()
-      ->excludes(literal_flag);
+}  // namespace
+
+void ExtractionOptions::add_to(CLI::App& command, bool with_method) {
+  if (with_method) {
+    std::string names;
+    for (const std::string& n : method_names()) names += (names.empty() ? "" : ", ") + n;
+    command.add_option("--method", method, "Extraction method: " + names)->capture_default_str();
+    command.add_option("--param", parameters, "A method parameter KEY=VALUE (repeatable; see README, Methods)");
+  }
+  mode_option_ = command.add_option("--mode", mode, "Keyposes at maxima (the paper's best), minima, or both")
+                     ->check(CLI::IsMember({"max", "min", "both"}))
+                     ->capture_default_str();
+  literal_option_ = command.add_flag("--literal", literal,
+                                     "GV: the paper's literal method, every extremum of the raw GV (no denoising)");
+  smooth_option_ = command.add_option("--smooth", smooth_seconds, "GV: Gaussian smoothing of ln GV, sigma in seconds (0 = off)")
+                       ->check(CLI::NonNegativeNumber)
+                       ->capture_default_str()
+                       ->excludes(literal_option_);
+  prominence_option_ = command.add_option("--min-prominence", min_prominence,
+                                          "GV: minimum prominence of an extremum in ln GV (0 = off)")
+                           ->check(CLI::NonNegativeNumber)
+                           ->capture_default_str()
+                           ->excludes(literal_option_);
 }
 
-GvKeyposeSettings ExtractionOptions::settings() const {
+GvKeyposeSettings ExtractionOptions::gv_settings() const {
   const ExtremaSelection selection = parse_selection(mode);
   if (literal) return GvKeyposeSettings::literal(selection);
   return {selection, smooth_seconds, min_prominence};
 }
 
-Json ExtractionOptions::settings_json() const {
-  const GvKeyposeSettings s = settings();
-  Json j;
-  j["method"] = "gv-extrema";
-  j["mode"] = std::string(to_string(s.selection));
-  j["literal"] = s.is_literal();
-  j["smoothing_sigma_s"] = s.smoothing_sigma_seconds;
-  j["min_prominence_ln_gv"] = s.min_prominence;
-  return j;
+Result<std::unique_ptr<KeyposeMethod>> ExtractionOptions::make() const {
+  MethodParameters p;
+  for (const std::string& item : parameters) {
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      return make_error(ErrorKind::bad_usage, {}, "--param " + item + ": expected KEY=VALUE");
+    }
+    p[item.substr(0, eq)] = item.substr(eq + 1);
+  }
+  if (mode_option_ && mode_option_->count() > 0) p["mode"] = mode;
+  if (literal) p["literal"] = "true";
+  if (smooth_option_ && smooth_option_->count() > 0) p["smooth"] = std::to_string(smooth_seconds);
+  if (prominence_option_ && prominence_option_->count() > 0) p["prominence"] = std::to_string(min_prominence);
+  return make_method(method, p);
 }
 
 }  // namespace keypose::cli

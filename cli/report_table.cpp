@@ -1,10 +1,16 @@
 #include "report_table.hpp"
 
+#include <cmath>
+
 #include <fmt/format.h>
+
+#include "keypose/methods/gv_method.hpp"
 
 namespace keypose::cli {
 
-std::string describe_settings(const GvKeyposeSettings& s) {
+namespace {
+
+std::string describe_gv(const GvKeyposeSettings& s) {
   const std::string kinds = s.selection == ExtremaSelection::maxima   ? "maxima"
                             : s.selection == ExtremaSelection::minima ? "minima"
                                                                       : "minima and maxima";
@@ -14,6 +20,13 @@ std::string describe_settings(const GvKeyposeSettings& s) {
                                        : std::string(", no smoothing");
   out += s.min_prominence > 0 ? fmt::format(", min prominence {:g}", s.min_prominence) : std::string(", no prominence limit");
   return out;
+}
+
+}  // namespace
+
+std::string describe(const KeyposeMethod& method) {
+  if (const auto* gv = dynamic_cast<const GvMethod*>(&method)) return describe_gv(gv->gv_settings());
+  return method.label() + " " + method.settings().dump();
 }
 
 std::string motion_summary(const MotionAnalysis& a) {
@@ -39,8 +52,9 @@ std::string keypose_table(const MotionAnalysis& analysis, std::span<const Keypos
   out += fmt::format("  {:>3}  {:>7}  {:>9}  {:<4}  {:>12}  {:>10}\n", "#", "frame", "time (s)", "kind", "GV", "prominence");
   for (std::size_t i = 0; i < keyposes.size(); ++i) {
     const Keypose& k = keyposes[i];
-    out += fmt::format("  {:>3}  {:>7}  {:>9.3f}  {:<4}  {:>12.5g}  {:>10.3f}\n", i + 1, k.frame, k.time,
-                       std::string(to_string(k.kind)), k.gv, k.prominence);
+    out += fmt::format("  {:>3}  {:>7}  {:>9.3f}  {:<4}  {:>12.5g}  {:>10}\n", i + 1, k.frame, k.time,
+                       std::string(to_string(k.kind)), k.gv,
+                       std::isnan(k.prominence) ? std::string("-") : fmt::format("{:.3f}", k.prominence));
   }
   return out;
 }

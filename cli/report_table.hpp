@@ -6,11 +6,13 @@
 
 #include "keypose/core/gv_keyposes.hpp"
 #include "keypose/core/motion_analysis.hpp"
+#include "keypose/methods/keypose_method.hpp"
 
 namespace keypose::cli {
 
-/// One line: "GV maxima, Gaussian sigma 0.05 s on ln GV, min prominence 0.02".
-[[nodiscard]] std::string describe_settings(const GvKeyposeSettings& settings);
+/// One line: "GV maxima, Gaussian sigma 0.05 s on ln GV, min prominence 0.02", or for other
+/// methods their label and parameters.
+[[nodiscard]] std::string describe(const KeyposeMethod& method);
 
 /// Source, rate, skipped frames, mapping and settings, then one row per keypose.
 [[nodiscard]] std::string keypose_table(const MotionAnalysis& analysis, std::span<const Keypose> keyposes,

@@ -38,3 +38,11 @@ add_library(keypose_io
 )
 add_library(keypose::io ALIAS keypose_io)
 target_link_libraries(keypose_io PUBLIC keypose_core nlohmann_json::nlohmann_json PRIVATE keypose_warnings)
+
+add_library(keypose_methods
+  methods/gv_method.cpp
+  methods/method_parameters.cpp
+  methods/method_registry.cpp
+)
+add_library(keypose::methods ALIAS keypose_methods)
+target_link_libraries(keypose_methods PUBLIC keypose_core nlohmann_json::nlohmann_json PRIVATE keypose_warnings)

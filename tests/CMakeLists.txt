@@ -32,6 +32,11 @@ keypose_add_test_program(reader_tests
 )
 target_link_libraries(reader_tests PRIVATE keypose_readers)
 
+keypose_add_test_program(method_tests
+  methods/method_registry_test.cpp
+)
+target_link_libraries(method_tests PRIVATE keypose_methods)
+
 keypose_add_test_program(io_tests
   io/analysis_json_test.cpp
   io/atomic_file_test.cpp

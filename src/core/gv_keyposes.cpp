@@ -38,7 +38,7 @@ std::vector<Keypose> extract_gv_keyposes(std::span<const double> gv, std::size_t
     const double p = prominence(signal, e);
     if (settings.min_prominence > 0 && p < settings.min_prominence) continue;
     const std::size_t frame = first_frame + e.index;
-    out.push_back({frame, static_cast<double>(frame) * frame_time, e.kind, gv[frame], p});
+    out.push_back({frame, static_cast<double>(frame) * frame_time, keypose_kind(e.kind), gv[frame], p});
   }
   return out;
 }

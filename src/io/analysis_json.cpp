@@ -1,6 +1,7 @@
 #include "keypose/io/analysis_json.hpp"
 
 #include <charconv>
+#include <cmath>
 
 namespace keypose {
 
@@ -88,7 +89,7 @@ Json keyposes_json(std::span<const Keypose> keyposes) {
     j["time"] = k.time;
     j["kind"] = std::string(to_string(k.kind));
     j["gv"] = k.gv;
-    j["prominence"] = k.prominence;
+    j["prominence"] = std::isnan(k.prominence) ? Json(nullptr) : Json(k.prominence);
     out.push_back(std::move(j));
   }
   return out;
@@ -100,7 +101,7 @@ std::string keyposes_csv(std::span<const Keypose> keyposes, const Json& preamble
   out += "frame,time_s,kind,gv,prominence\n";
   for (const Keypose& k : keyposes) {
     out += std::to_string(k.frame) + ',' + format_double(k.time) + ',' + std::string(to_string(k.kind)) + ',' +
-           format_double(k.gv) + ',' + format_double(k.prominence) + '\n';
+           format_double(k.gv) + ',' + (std::isnan(k.prominence) ? std::string() : format_double(k.prominence)) + '\n';
   }
   return out;
 }

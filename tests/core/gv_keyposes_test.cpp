@@ -49,7 +49,7 @@ TEST(GvKeyposes, DenoisingRemovesJitterButKeepsThePeriod) {
   ASSERT_EQ(denoised.size(), 9u);
   for (std::size_t i = 0; i < denoised.size(); ++i) {
     EXPECT_NEAR(denoised[i].time, static_cast<double>(i + 1), 0.05);
-    EXPECT_EQ(denoised[i].kind, ExtremumKind::maximum);
+    EXPECT_EQ(denoised[i].kind, KeyposeKind::maximum);
   }
 }
 

@@ -36,7 +36,7 @@ TEST(AnalysisJson, DocumentedKeys) {
 }
 
 TEST(AnalysisJson, KeyposesAndCsv) {
-  const std::vector<Keypose> k = {{12, 0.1, ExtremumKind::maximum, 1.5e6, 0.25}, {40, 1.0 / 3, ExtremumKind::minimum, 2, 0.5}};
+  const std::vector<Keypose> k = {{12, 0.1, KeyposeKind::maximum, 1.5e6, 0.25}, {40, 1.0 / 3, KeyposeKind::minimum, 2, 0.5}};
   const Json j = keyposes_json(k);
   ASSERT_EQ(j.size(), 2u);
   EXPECT_EQ(j[0]["frame"], 12);

@@ -7,16 +7,10 @@
 #include <vector>
 
 #include "keypose/core/extrema.hpp"
+#include "keypose/core/keypose.hpp"
 
 namespace keypose {
 
-struct Keypose {
-  std::size_t frame = 0;  ///< 0-based index into the file's frames (a leading T-pose counts).
-  double time = 0;        ///< frame * frame_time, seconds.
-  ExtremumKind kind = ExtremumKind::maximum;
-  double gv = 0;          ///< Raw GV at the frame (file length units ^ 6).
-  double prominence = 0;  ///< Prominence in ln(GV) on the curve the extrema were taken from.
-};
 
 /// Denoising acts on ln(GV), which is unit-free: scaling a body by c adds 6 ln c to it, so
 /// a prominence means the same for inches, centimetres or metres.

@@ -1,0 +1,56 @@
+// Keypose extraction methods behind one interface, so that `extract` and `eval` run the
+// paper's method and its competitors the same way.
+#pragma once
+
+#include <cstddef>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "keypose/core/keypose.hpp"
+#include "keypose/core/motion_analysis.hpp"
+
+namespace keypose {
+
+/// What a method may be told besides the motion. Never the ground-truth frames: only how
+/// many keyposes are wanted, for methods that take a count (uniform sampling, salient poses).
+struct MethodRequest {
+  std::optional<std::size_t> keypose_count;
+};
+
+class KeyposeMethod {
+ public:
+  virtual ~KeyposeMethod() = default;
+  /// Registry name, e.g. "gv".
+  [[nodiscard]] virtual std::string name() const = 0;
+  /// Short label for tables and charts, e.g. "GV max" or "GV max (literal)".
+  [[nodiscard]] virtual std::string label() const = 0;
+  /// Every parameter that decides the result, as recorded in every output.
+  [[nodiscard]] virtual nlohmann::ordered_json settings() const = 0;
+  /// True when the method reads MotionAnalysis::body_points (not only the GV curve).
+  [[nodiscard]] virtual bool needs_body_points() const = 0;
+  /// Keyposes among frames [analysis.first_frame, frame_count), in increasing frame order.
+  [[nodiscard]] virtual Result<std::vector<Keypose>> extract(const MotionAnalysis& analysis,
+                                                             const MethodRequest& request) const = 0;
+};
+
+/// Parameters as given by the user: "key" -> "value".
+using MethodParameters = std::map<std::string, std::string>;
+
+/// Parses "name" or "name:key=value,key=value" (the form `eval --setting` takes).
+[[nodiscard]] Result<std::pair<std::string, MethodParameters>> parse_method_spec(const std::string& spec);
+
+/// Builds a method by name. Unknown names and parameters a method does not take are usage
+/// errors that list what is known.
+[[nodiscard]] Result<std::unique_ptr<KeyposeMethod>> make_method(const std::string& name,
+                                                                 const MethodParameters& parameters);
+[[nodiscard]] Result<std::unique_ptr<KeyposeMethod>> make_method(const std::string& spec);
+
+/// Names of every registered method, for help texts.
+[[nodiscard]] std::vector<std::string> method_names();
+
+}  // namespace keypose

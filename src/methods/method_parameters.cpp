@@ -1,0 +1,64 @@
+#include "keypose/methods/method_parameters.hpp"
+
+#include <charconv>
+#include <cmath>
+
+namespace keypose {
+
+namespace {
+
+Error usage(std::string message, std::string hint = {}) {
+  return make_error(ErrorKind::bad_usage, {}, std::move(message), std::move(hint));
+}
+
+}  // namespace
+
+Status check_parameters(const std::string& method, const MethodParameters& parameters,
+                        std::initializer_list<const char*> known) {
+  for (const auto& [key, value] : parameters) {
+    bool ok = false;
+    for (const char* k : known) ok = ok || key == k;
+    if (!ok) {
+      std::string list;
+      for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+      return usage("method '" + method + "' has no parameter '" + key + "'",
+                   list.empty() ? "it takes no parameters" : "it takes: " + list);
+    }
+  }
+  return {};
+}
+
+Result<double> number_parameter(const std::string& method, const MethodParameters& parameters,
+                                const std::string& key, double fallback, double minimum) {
+  const auto it = parameters.find(key);
+  if (it == parameters.end()) return fallback;
+  double value = 0;
+  const std::string& text = it->second;
+  const auto [stop, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || stop != text.data() + text.size() || !std::isfinite(value)) {
+    return usage(method + ": " + key + "=" + text + " is not a number");
+  }
+  if (value < minimum) return usage(method + ": " + key + " must be at least " + std::to_string(minimum));
+  return value;
+}
+
+Result<ExtremaSelection> mode_parameter(const std::string& method, const MethodParameters& parameters,
+                                        ExtremaSelection fallback) {
+  const auto it = parameters.find("mode");
+  if (it == parameters.end()) return fallback;
+  if (it->second == "max") return ExtremaSelection::maxima;
+  if (it->second == "min") return ExtremaSelection::minima;
+  if (it->second == "both") return ExtremaSelection::both;
+  return usage(method + ": mode=" + it->second + " is not max, min or both");
+}
+
+Result<bool> flag_parameter(const std::string& method, const MethodParameters& parameters, const std::string& key,
+                            bool fallback) {
+  const auto it = parameters.find(key);
+  if (it == parameters.end()) return fallback;
+  if (it->second == "true" || it->second == "1" || it->second == "yes") return true;
+  if (it->second == "false" || it->second == "0" || it->second == "no") return false;
+  return usage(method + ": " + key + "=" + it->second + " is not true or false");
+}
+
+}  // namespace keypose

@@ -1,0 +1,48 @@
+#include "keypose/methods/keypose_method.hpp"
+
+#include <gtest/gtest.h>
+
+#include "keypose/methods/gv_method.hpp"
+
+namespace keypose {
+namespace {
+
+TEST(MethodSpec, ParsesNameAndParameters) {
+  auto p = parse_method_spec("gv:mode=both,smooth=0.1");
+  ASSERT_TRUE(p.ok());
+  EXPECT_EQ(p->first, "gv");
+  EXPECT_EQ(p->second.at("mode"), "both");
+  EXPECT_EQ(p->second.at("smooth"), "0.1");
+  EXPECT_TRUE(parse_method_spec("gv")->second.empty());
+  EXPECT_FALSE(parse_method_spec("gv:mode").ok());
+  EXPECT_FALSE(parse_method_spec(":mode=max").ok());
+}
+
+TEST(MethodRegistry, BuildsTheGvMethod) {
+  auto m = make_method("gv:mode=min,smooth=0,prominence=0.1");
+  ASSERT_TRUE(m.ok()) << m.error().to_string();
+  EXPECT_EQ((*m)->name(), "gv");
+  EXPECT_EQ((*m)->label(), "GV min");
+  EXPECT_EQ((*m)->settings()["min_prominence_ln_gv"], 0.1);
+  auto literal = make_method("gv:literal=true,mode=both");
+  ASSERT_TRUE(literal.ok());
+  EXPECT_EQ((*literal)->label(), "GV both (literal)");
+  EXPECT_TRUE(dynamic_cast<const GvMethod&>(**literal).gv_settings().is_literal());
+}
+
+TEST(MethodRegistry, UsageErrorsSayWhatIsKnown) {
+  auto unknown = make_method("wavelets");
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_EQ(unknown.error().kind, ErrorKind::bad_usage);
+  EXPECT_NE(unknown.error().hint.find("gv"), std::string::npos);
+  auto bad_key = make_method("gv:sigma=3");
+  ASSERT_FALSE(bad_key.ok());
+  EXPECT_NE(bad_key.error().hint.find("smooth"), std::string::npos);
+  EXPECT_FALSE(make_method("gv:mode=sideways").ok());
+  EXPECT_FALSE(make_method("gv:smooth=-1").ok());
+  EXPECT_FALSE(make_method("gv:smooth=abc").ok());
+  EXPECT_FALSE(make_method("gv:literal=true,smooth=0.1").ok());
+}
+
+}  // namespace
+}  // namespace keypose
