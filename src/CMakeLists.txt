@@ -46,3 +46,10 @@ add_library(keypose_methods
 )
 add_library(keypose::methods ALIAS keypose_methods)
 target_link_libraries(keypose_methods PUBLIC keypose_core nlohmann_json::nlohmann_json PRIVATE keypose_warnings)
+
+add_library(keypose_evaluation
+  evaluation/ground_truth.cpp
+)
+add_library(keypose::evaluation ALIAS keypose_evaluation)
+target_link_libraries(keypose_evaluation PUBLIC keypose_methods keypose_readers
+                                         PRIVATE keypose_warnings nlohmann_json::nlohmann_json)
