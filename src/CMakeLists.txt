@@ -48,7 +48,11 @@ add_library(keypose::methods ALIAS keypose_methods)
 target_link_libraries(keypose_methods PUBLIC keypose_core nlohmann_json::nlohmann_json PRIVATE keypose_warnings)
 
 add_library(keypose_evaluation
+  evaluation/category_summary.cpp
+  evaluation/f_measure.cpp
   evaluation/ground_truth.cpp
+  evaluation/keypose_matching.cpp
+  evaluation/match_tolerance.cpp
 )
 add_library(keypose::evaluation ALIAS keypose_evaluation)
 target_link_libraries(keypose_evaluation PUBLIC keypose_methods keypose_readers

@@ -43,6 +43,14 @@ keypose_add_test_program(io_tests
 )
 target_link_libraries(io_tests PRIVATE keypose_io keypose_readers)
 
+keypose_add_test_program(evaluation_tests
+  evaluation/category_summary_test.cpp
+  evaluation/f_measure_test.cpp
+  evaluation/keypose_matching_test.cpp
+  evaluation/match_tolerance_test.cpp
+)
+target_link_libraries(evaluation_tests PRIVATE keypose_evaluation)
+
 keypose_add_test_program(cli_tests
   cli/cli_test.cpp
 )
