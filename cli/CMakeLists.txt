@@ -6,8 +6,9 @@ add_library(keypose_cli_support STATIC
   command_curve.cpp
   command_extract.cpp
   command_info.cpp
+  command_label.cpp
 )
-target_link_libraries(keypose_cli_support PUBLIC keypose_io keypose_methods keypose_readers CLI11::CLI11 fmt::fmt
+target_link_libraries(keypose_cli_support PUBLIC keypose_evaluation keypose_io keypose_methods keypose_readers CLI11::CLI11 fmt::fmt
                                           PRIVATE keypose_warnings)
 
 add_executable(keypose main.cpp)

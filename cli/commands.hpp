@@ -13,5 +13,6 @@ using CommandRunner = std::function<int()>;
 void add_extract_command(CLI::App& app, CommandRunner& selected);
 void add_curve_command(CLI::App& app, CommandRunner& selected);
 void add_info_command(CLI::App& app, CommandRunner& selected);
+void add_label_command(CLI::App& app, CommandRunner& selected);
 
 }  // namespace keypose::cli

@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   keypose::cli::add_extract_command(app, selected);
   keypose::cli::add_curve_command(app, selected);
   keypose::cli::add_info_command(app, selected);
+  keypose::cli::add_label_command(app, selected);
 
   try {
     app.parse(argc, argv);

@@ -48,11 +48,19 @@ add_library(keypose::methods ALIAS keypose_methods)
 target_link_libraries(keypose_methods PUBLIC keypose_core nlohmann_json::nlohmann_json PRIVATE keypose_warnings)
 
 add_library(keypose_evaluation
+  evaluation/baseball_pitch_labels.cpp
   evaluation/category_summary.cpp
+  evaluation/charleston_labels.cpp
   evaluation/f_measure.cpp
+  evaluation/gait_events.cpp
   evaluation/ground_truth.cpp
+  evaluation/heel_strike_labels.cpp
+  evaluation/kinematic_signals.cpp
   evaluation/keypose_matching.cpp
+  evaluation/labelling_motion.cpp
+  evaluation/labelling_rules.cpp
   evaluation/match_tolerance.cpp
+  evaluation/soccer_kick_labels.cpp
 )
 add_library(keypose::evaluation ALIAS keypose_evaluation)
 target_link_libraries(keypose_evaluation PUBLIC keypose_methods keypose_readers

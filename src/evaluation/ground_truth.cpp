@@ -71,6 +71,35 @@ Result<GroundTruth> read_ground_truth(const std::string& path) {
   return parse_ground_truth(s.str(), path);
 }
 
+std::string format_ground_truth(const GroundTruth& truth, const std::string& folder) {
+  auto relative = [&](const std::string& path) {
+    if (path.empty()) return nlohmann::ordered_json(nullptr);
+    const std::filesystem::path base = folder.empty() ? std::filesystem::path(".") : std::filesystem::path(folder);
+    return nlohmann::ordered_json(
+        std::filesystem::absolute(path).lexically_normal().lexically_relative(std::filesystem::absolute(base).lexically_normal()).generic_string());
+  };
+  nlohmann::ordered_json j;
+  j["format"] = "keypose-groundtruth";
+  j["version"] = 1;
+  j["trial"] = truth.trial;
+  j["category"] = truth.category;
+  j["periodic"] = truth.periodic;
+  j["motion_file"] = relative(truth.motion_file);
+  j["skeleton_file"] = relative(truth.skeleton_file);
+  j["fps"] = truth.fps;
+  j["criterion"] = truth.criterion;
+  j["labelling"] = truth.labelling;
+  j["frame_indexing"] = truth.frame_indexing;
+  j["keyposes"] = nlohmann::ordered_json::array();
+  for (const GroundTruthKeypose& k : truth.keyposes) {
+    nlohmann::ordered_json e;
+    e["frame"] = k.frame;
+    e["label"] = k.label;
+    j["keyposes"].push_back(std::move(e));
+  }
+  return j.dump(2) + "\n";
+}
+
 double mean_interval_seconds(const GroundTruth& truth) {
   if (truth.keyposes.size() < 2) return 0;
   const double span = static_cast<double>(truth.keyposes.back().frame - truth.keyposes.front().frame);

@@ -45,6 +45,11 @@ struct GroundTruth {
 [[nodiscard]] Result<GroundTruth> parse_ground_truth(std::string_view text, const std::string& file);
 [[nodiscard]] Result<GroundTruth> read_ground_truth(const std::string& path);
 
+/// The file text of `truth` (the format above, 2-space indented JSON, keys in that order).
+/// motion_file and skeleton_file are written relative to `folder` (the folder the file will
+/// be written to) so that the data tree can move as a whole.
+[[nodiscard]] std::string format_ground_truth(const GroundTruth& truth, const std::string& folder);
+
 /// Mean spacing of consecutive ground-truth keyposes in seconds (the paper's "keypose
 /// interval"); 0 with fewer than two keyposes.
 [[nodiscard]] double mean_interval_seconds(const GroundTruth& truth);
