@@ -4,12 +4,21 @@ add_library(keypose_cli_support STATIC
   output.cpp
   report_table.cpp
   command_curve.cpp
+  command_eval.cpp
   command_extract.cpp
   command_info.cpp
   command_label.cpp
+  eval_chart.cpp
+  eval_report.cpp
 )
 target_link_libraries(keypose_cli_support PUBLIC keypose_evaluation keypose_io keypose_methods keypose_readers CLI11::CLI11 fmt::fmt
                                           PRIVATE keypose_warnings)
+
+# `eval --chart` needs the render layer's F-measure chart; without it the flag says so.
+if(TARGET keypose_render AND EXISTS "${PROJECT_SOURCE_DIR}/include/keypose/render/f_measure_chart.hpp")
+  target_link_libraries(keypose_cli_support PUBLIC keypose_render)
+  target_compile_definitions(keypose_cli_support PRIVATE KEYPOSE_HAVE_F_MEASURE_CHART=1)
+endif()
 
 add_executable(keypose main.cpp)
 target_link_libraries(keypose PRIVATE keypose_cli_support keypose_warnings)

@@ -14,5 +14,6 @@ void add_extract_command(CLI::App& app, CommandRunner& selected);
 void add_curve_command(CLI::App& app, CommandRunner& selected);
 void add_info_command(CLI::App& app, CommandRunner& selected);
 void add_label_command(CLI::App& app, CommandRunner& selected);
+void add_eval_command(CLI::App& app, CommandRunner& selected);
 
 }  // namespace keypose::cli

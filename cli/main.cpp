@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   keypose::cli::add_curve_command(app, selected);
   keypose::cli::add_info_command(app, selected);
   keypose::cli::add_label_command(app, selected);
+  keypose::cli::add_eval_command(app, selected);
 
   try {
     app.parse(argc, argv);

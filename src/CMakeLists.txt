@@ -51,6 +51,8 @@ add_library(keypose_evaluation
   evaluation/baseball_pitch_labels.cpp
   evaluation/category_summary.cpp
   evaluation/charleston_labels.cpp
+  evaluation/dataset_evaluation.cpp
+  evaluation/dataset_manifest.cpp
   evaluation/f_measure.cpp
   evaluation/gait_events.cpp
   evaluation/ground_truth.cpp

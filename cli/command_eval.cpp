@@ -1,0 +1,115 @@
+// keypose eval: extraction settings over a dataset, scored by the paper's F-measure protocol.
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "eval_chart.hpp"
+#include "eval_report.hpp"
+#include "output.hpp"
+
+namespace keypose::cli {
+
+namespace {
+
+const std::vector<std::string> paper_patterns = {"gv:mode=min", "gv:mode=max", "gv:mode=both"};
+
+struct EvalCommand {
+  std::string manifest;
+  std::vector<std::string> settings;
+  bool with_literal = false;
+  std::string interval = "mean";
+  std::vector<std::string> outputs;
+  std::string format;
+  std::string chart;
+
+  int run() const {
+    EvalSetup setup;
+    setup.manifest = manifest;
+    setup.tolerance.rule = interval == "local" ? IntervalRule::local : IntervalRule::mean;
+    setup.specs = settings.empty() ? paper_patterns : settings;
+    if (with_literal) {
+      for (const std::string& p : paper_patterns) setup.specs.push_back(p + ",literal=true");
+    }
+    std::vector<std::unique_ptr<KeyposeMethod>> methods;
+    std::vector<const KeyposeMethod*> views;
+    for (const std::string& spec : setup.specs) {
+      Result<std::unique_ptr<KeyposeMethod>> m = make_method(spec);
+      if (!m) {
+        Error e = std::move(m).error();
+        e.message = "--setting " + spec + ": " + e.message;
+        return fail(e);
+      }
+      setup.labels.push_back((*m)->label());
+      setup.settings.push_back((*m)->settings());
+      views.push_back(m->get());
+      methods.push_back(std::move(m).value());
+    }
+    // Every output's format is known before any work is done.
+    std::vector<OutputFormat> formats;
+    for (const std::string& o : outputs) {
+      Result<OutputFormat> f = choose_format("", o);
+      if (!f) return fail(f.error());
+      formats.push_back(*f);
+    }
+    Result<OutputFormat> to_stdout = choose_format(format, "");
+    if (!to_stdout) return fail(to_stdout.error());
+    if (!chart.empty()) {
+      const std::string ext = std::filesystem::path(chart).extension().string();
+      if (ext != ".png" && ext != ".svg") {
+        return fail(make_error(ErrorKind::bad_usage, {}, "--chart " + chart + ": expected a .png or .svg file"));
+      }
+    }
+
+    Result<DatasetManifest> dataset = read_dataset_manifest(manifest);
+    if (!dataset) return fail(dataset.error());
+    Result<DatasetEvaluation> result = evaluate_dataset(*dataset, views, setup.tolerance);
+    if (!result) return fail(result.error());
+    for (const TrialEvaluation& t : result->trials) print_warnings(t.warnings);
+
+    auto render = [&](OutputFormat f) {
+      switch (f) {
+        case OutputFormat::json: return eval_json(setup, *result).dump(2) + "\n";
+        case OutputFormat::csv: return eval_csv(setup, *result);
+        case OutputFormat::table: break;
+      }
+      return eval_table(setup, *result);
+    };
+    if (!chart.empty()) {
+      if (Status st = write_eval_chart(setup, *result, chart); !st) return fail(st.error());
+    }
+    for (std::size_t i = 0; i < outputs.size(); ++i) {
+      if (Status st = emit(outputs[i], render(formats[i])); !st) return fail(st.error());
+    }
+    if (outputs.empty() || stdout_is_terminal()) {
+      if (Status st = emit("", render(outputs.empty() ? *to_stdout : OutputFormat::table)); !st) return fail(st.error());
+    }
+    return exit_ok;
+  }
+};
+
+}  // namespace
+
+void add_eval_command(CLI::App& app, CommandRunner& selected) {
+  auto command = std::make_shared<EvalCommand>();
+  CLI::App* sub = app.add_subcommand(
+      "eval", "Score extraction settings against the ground truth of a dataset (the paper's F-measure protocol)");
+  sub->add_option("MANIFEST", command->manifest, "Dataset manifest (JSON; see data/manifests/README.md)")->required();
+  sub->add_option("--setting", command->settings,
+                  "An extraction setting as a method spec, e.g. gv:mode=max or gv:mode=both,literal=true (repeatable; "
+                  "default: the paper's three patterns gv:mode=min, gv:mode=max, gv:mode=both)");
+  sub->add_flag("--with-literal", command->with_literal,
+                "Also run the paper's three patterns with the literal method (every extremum of the raw GV)");
+  sub->add_option("--interval", command->interval,
+                  "Keypose interval of the 1/4 rule: mean (mean spacing of the trial's truths) or local (spacing to "
+                  "the nearest neighbouring truth)")
+      ->check(CLI::IsMember({"mean", "local"}))
+      ->capture_default_str();
+  sub->add_option("-o,--output", command->outputs, "Write here (.json, .csv or .txt; repeatable), atomically");
+  sub->add_option("--format", command->format, "Standard output: table, json or csv (default: table on a terminal, json otherwise)")
+      ->check(CLI::IsMember({"table", "json", "csv"}));
+  sub->add_option("--chart", command->chart, "Draw the per-category F-measures (Fig. 4) to FILE.png or FILE.svg");
+  sub->callback([command, &selected] { selected = [command] { return command->run(); }; });
+}
+
+}  // namespace keypose::cli

@@ -1,0 +1,16 @@
+// `keypose eval --chart`: the Fig. 4 summary as a picture, through the render layer's
+// keypose::render_f_measure_chart (include/keypose/render/f_measure_chart.hpp).
+#pragma once
+
+#include <string>
+
+#include "eval_report.hpp"
+
+namespace keypose::cli {
+
+/// Draws F per category (groups, then "mean of categories") and setting (series) to `path`
+/// (.png or .svg). Separators mark the change from periodic to non-periodic categories and
+/// the overall mean. A bad-usage error when this build has no chart renderer.
+[[nodiscard]] Status write_eval_chart(const EvalSetup& setup, const DatasetEvaluation& result, const std::string& path);
+
+}  // namespace keypose::cli

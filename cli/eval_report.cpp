@@ -1,0 +1,163 @@
+#include "eval_report.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace keypose::cli {
+
+namespace {
+
+std::string tolerance_text(const ToleranceOptions& t) {
+  return fmt::format("match when |extracted - truth| < {:g} x {}", t.fraction,
+                     t.rule == IntervalRule::mean ? "the mean interval of the trial's ground truth"
+                                                  : "the interval to the nearest neighbouring truth");
+}
+
+std::string number(double v) { return std::isnan(v) ? std::string("-") : fmt::format("{:.3f}", v); }
+
+Json nullable(double v) { return std::isnan(v) ? Json(nullptr) : Json(v); }
+
+}  // namespace
+
+std::string eval_table(const EvalSetup& setup, const DatasetEvaluation& result) {
+  std::size_t width = 15;
+  for (const std::string& l : setup.labels) width = std::max(width, l.size());
+  std::string out = fmt::format("dataset {}\n  tolerance  {}\n\n", setup.manifest, tolerance_text(setup.tolerance));
+  for (const TrialEvaluation& t : result.trials) {
+    const double tol = t.results.empty() || t.results[0].score.tolerance_frames.empty()
+                           ? 0
+                           : t.results[0].score.tolerance_frames[0] / t.fps;
+    out += fmt::format("{} ({}, {} frames at {:g} fps, {} ground-truth keyposes{})\n", t.trial.trial, t.trial.category,
+                       t.frame_count, t.fps, t.truth.keyposes.size(),
+                       setup.tolerance.rule == IntervalRule::mean ? fmt::format(", tolerance {:.3f} s", tol) : "");
+    out += fmt::format("  {:<{}}  {:>9}  {:>6}  {:>9}  {:>9}  {:>7}\n", "Keypose pattern", width, "Precision", "Recall",
+                       "F-measure", "extracted", "matched");
+    for (std::size_t s = 0; s < t.results.size(); ++s) {
+      const PrecisionRecall& c = t.results[s].score.counts;
+      out += fmt::format("  {:<{}}  {:>9.3f}  {:>6.3f}  {:>9.3f}  {:>9}  {:>7}\n", setup.labels[s], width, c.precision,
+                         c.recall, c.f_measure, c.extracted, c.matched);
+    }
+    out += "\n";
+  }
+  const CategorySummary& sum = result.summary;
+  std::size_t cwidth = 24;
+  for (const std::string& c : sum.categories) cwidth = std::max(cwidth, c.size() + 4);
+  out += "F-measure per category (mean over its trials) and the mean of the category means\n";
+  out += fmt::format("  {:<{}}", "category (trials)", cwidth);
+  for (const std::string& l : setup.labels) out += fmt::format("  {:>{}}", l, std::max<std::size_t>(l.size(), 5));
+  out += "\n";
+  for (std::size_t c = 0; c < sum.categories.size(); ++c) {
+    out += fmt::format("  {:<{}}", fmt::format("{} ({})", sum.categories[c], sum.trial_counts[c]), cwidth);
+    for (std::size_t s = 0; s < setup.labels.size(); ++s) {
+      out += fmt::format("  {:>{}}", number(sum.mean_f[c][s]), std::max<std::size_t>(setup.labels[s].size(), 5));
+    }
+    out += "\n";
+  }
+  out += fmt::format("  {:<{}}", "mean of category means", cwidth);
+  for (std::size_t s = 0; s < setup.labels.size(); ++s) {
+    out += fmt::format("  {:>{}}", number(sum.mean_of_category_means[s]), std::max<std::size_t>(setup.labels[s].size(), 5));
+  }
+  return out + "\n";
+}
+
+std::string eval_csv(const EvalSetup& setup, const DatasetEvaluation& result) {
+  auto quote = [](const std::string& s) {
+    std::string q = "\"";
+    for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+    return q + "\"";
+  };
+  std::string out = "# keypose eval " + setup.manifest + "; " + tolerance_text(setup.tolerance) + "\n";
+  out += "row,trial,category,setting,label,extracted,truths,matched,precision,recall,f_measure\n";
+  for (const TrialEvaluation& t : result.trials) {
+    for (std::size_t s = 0; s < t.results.size(); ++s) {
+      const PrecisionRecall& c = t.results[s].score.counts;
+      out += fmt::format("trial,{},{},{},{},{},{},{},{:.6f},{:.6f},{:.6f}\n", quote(t.trial.trial), quote(t.trial.category),
+                         quote(setup.specs[s]), quote(setup.labels[s]), c.extracted, c.truths, c.matched, c.precision,
+                         c.recall, c.f_measure);
+    }
+  }
+  const CategorySummary& sum = result.summary;
+  for (std::size_t c = 0; c < sum.categories.size(); ++c) {
+    for (std::size_t s = 0; s < setup.specs.size(); ++s) {
+      out += fmt::format("category,,{},{},{},,,,,,{}\n", quote(sum.categories[c]), quote(setup.specs[s]), quote(setup.labels[s]),
+                         std::isnan(sum.mean_f[c][s]) ? std::string() : fmt::format("{:.6f}", sum.mean_f[c][s]));
+    }
+  }
+  for (std::size_t s = 0; s < setup.specs.size(); ++s) {
+    const double v = sum.mean_of_category_means[s];
+    out += fmt::format("overall,,,{},{},,,,,,{}\n", quote(setup.specs[s]), quote(setup.labels[s]),
+                       std::isnan(v) ? std::string() : fmt::format("{:.6f}", v));
+  }
+  return out;
+}
+
+Json eval_json(const EvalSetup& setup, const DatasetEvaluation& result) {
+  Json j;
+  j["format"] = "keypose-eval";
+  j["version"] = 1;
+  j["manifest"] = setup.manifest;
+  j["tolerance"] = {{"interval", std::string(to_string(setup.tolerance.rule))},
+                    {"fraction", setup.tolerance.fraction},
+                    {"single_keypose_interval", "the trial's analysed duration"},
+                    {"rule", tolerance_text(setup.tolerance)}};
+  j["conventions"] = "one-to-one matching with the most pairs (then the smallest summed time difference); "
+                     "P = 0 when nothing is extracted, R = 0 without truths, F = 0 when P + R = 0";
+  Json settings = Json::array();
+  for (std::size_t s = 0; s < setup.specs.size(); ++s) {
+    settings.push_back({{"spec", setup.specs[s]}, {"label", setup.labels[s]}, {"method", setup.settings[s]}});
+  }
+  j["settings"] = settings;
+  Json trials = Json::array();
+  for (const TrialEvaluation& t : result.trials) {
+    Json tj;
+    tj["trial"] = t.trial.trial;
+    tj["category"] = t.trial.category;
+    tj["periodic"] = t.truth.periodic;
+    tj["motion_file"] = t.trial.motion_file;
+    tj["ground_truth"] = t.trial.ground_truth;
+    tj["fps"] = t.fps;
+    tj["frames"] = t.frame_count;
+    tj["skipped_frames"] = t.first_frame;
+    Json truth = Json::array();
+    for (const GroundTruthKeypose& k : t.truth.keyposes) truth.push_back(k.frame);
+    tj["truth_frames"] = truth;
+    Json rs = Json::array();
+    for (std::size_t s = 0; s < t.results.size(); ++s) {
+      const SettingResult& r = t.results[s];
+      Json rj;
+      rj["setting"] = setup.specs[s];
+      rj["extracted_frames"] = r.extracted;
+      rj["tolerance_frames"] = r.score.tolerance_frames;
+      Json pairs = Json::array();
+      for (const MatchedPair& p : r.score.pairs) pairs.push_back({{"extracted", r.extracted[p.extracted]}, {"truth", t.truth.keyposes[p.truth].frame}});
+      rj["matches"] = pairs;
+      rj["extracted"] = r.score.counts.extracted;
+      rj["truths"] = r.score.counts.truths;
+      rj["matched"] = r.score.counts.matched;
+      rj["precision"] = r.score.counts.precision;
+      rj["recall"] = r.score.counts.recall;
+      rj["f_measure"] = r.score.counts.f_measure;
+      rs.push_back(rj);
+    }
+    tj["results"] = rs;
+    Json warnings = Json::array();
+    for (const Warning& w : t.warnings) warnings.push_back(w.to_string());
+    tj["warnings"] = warnings;
+    trials.push_back(tj);
+  }
+  j["trials"] = trials;
+  const CategorySummary& sum = result.summary;
+  Json cats = Json::array();
+  for (std::size_t c = 0; c < sum.categories.size(); ++c) {
+    Json means = Json::array();
+    for (double v : sum.mean_f[c]) means.push_back(nullable(v));
+    cats.push_back({{"category", sum.categories[c]}, {"trials", sum.trial_counts[c]}, {"mean_f", means}});
+  }
+  Json overall = Json::array();
+  for (double v : sum.mean_of_category_means) overall.push_back(nullable(v));
+  j["summary"] = {{"categories", cats}, {"mean_of_category_means", overall}};
+  return j;
+}
+
+}  // namespace keypose::cli

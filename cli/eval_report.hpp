@@ -1,0 +1,26 @@
+// The outputs of `keypose eval`: the paper's Table 3 per trial and its Fig. 4 summary, as a
+// terminal table, CSV and JSON.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "keypose/evaluation/dataset_evaluation.hpp"
+#include "keypose/io/analysis_json.hpp"
+
+namespace keypose::cli {
+
+/// What was run, as every output records it.
+struct EvalSetup {
+  std::string manifest;
+  std::vector<std::string> specs;   ///< As given to --setting.
+  std::vector<std::string> labels;  ///< KeyposeMethod::label() of each.
+  std::vector<Json> settings;       ///< KeyposeMethod::settings() of each.
+  ToleranceOptions tolerance;
+};
+
+[[nodiscard]] std::string eval_table(const EvalSetup& setup, const DatasetEvaluation& result);
+[[nodiscard]] std::string eval_csv(const EvalSetup& setup, const DatasetEvaluation& result);
+[[nodiscard]] Json eval_json(const EvalSetup& setup, const DatasetEvaluation& result);
+
+}  // namespace keypose::cli
