@@ -45,8 +45,11 @@ target_link_libraries(io_tests PRIVATE keypose_io keypose_readers)
 
 keypose_add_test_program(evaluation_tests
   evaluation/category_summary_test.cpp
+  evaluation/dataset_manifest_test.cpp
   evaluation/f_measure_test.cpp
+  evaluation/gait_events_test.cpp
   evaluation/keypose_matching_test.cpp
+  evaluation/labelling_rules_test.cpp
   evaluation/match_tolerance_test.cpp
 )
 target_link_libraries(evaluation_tests PRIVATE keypose_evaluation)

@@ -201,5 +201,82 @@ TEST_F(Cli, WarningsGoToStderrAndIntoTheJson) {
   EXPECT_NE(r.err.find("cannot map this skeleton"), std::string::npos);
 }
 
+// keypose label and keypose eval (issue #3).
+
+TEST_F(Cli, LabelWritesAGroundTruthFileThatEvalScores) {
+  CliRun l = run("label walk '" + sample + "' -o gt.json");
+  ASSERT_EQ(l.exit_code, 0) << l.err;
+  const nlohmann::json gt = nlohmann::json::parse(slurp(dir_ / "gt.json"));
+  EXPECT_EQ(gt["format"], "keypose-groundtruth");
+  EXPECT_EQ(gt["trial"], "07_01");
+  EXPECT_EQ(gt["keyposes"].size(), 5u);  // the bundled sample is CMU 07_01
+  EXPECT_NE(gt["frame_indexing"].get<std::string>().find("no leading T-pose"), std::string::npos);
+
+  write("m.json", R"({"format": "keypose-dataset", "version": 1, "trials": [{"trial": "07_01", "category": "walk",
+    "motion_file": ")" + sample + R"(", "ground_truth": "gt.json", "fps": 120}]})");
+  CliRun e = run("eval m.json -o r.json -o r.csv --with-literal");
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  const nlohmann::json r = nlohmann::json::parse(slurp(dir_ / "r.json"));
+  ASSERT_EQ(r["settings"].size(), 6u);
+  EXPECT_EQ(r["settings"][3]["spec"], "gv:mode=min,literal=true");
+  const nlohmann::json& results = r["trials"][0]["results"];
+  for (const auto& x : results) {
+    EXPECT_GE(x["f_measure"].get<double>(), 0.0);
+    EXPECT_LE(x["f_measure"].get<double>(), 1.0);
+    EXPECT_EQ(x["truths"], 5);
+    EXPECT_EQ(x["matches"].size(), x["matched"].get<std::size_t>());
+  }
+  // The mean of the category means of one category is that category's mean, which is the trial's F.
+  EXPECT_DOUBLE_EQ(r["summary"]["mean_of_category_means"][1].get<double>(), results[1]["f_measure"].get<double>());
+  const std::string csv = slurp(dir_ / "r.csv");
+  EXPECT_NE(csv.find("row,trial,category,setting,label,extracted,truths,matched,precision,recall,f_measure"), std::string::npos);
+  EXPECT_NE(csv.find("overall,,,\"gv:mode=max\""), std::string::npos);
+
+  CliRun table = run("eval m.json --format table --setting gv:mode=max --interval local");
+  ASSERT_EQ(table.exit_code, 0) << table.err;
+  for (const char* part : {"Keypose pattern", "Precision", "Recall", "F-measure", "mean of category means", "nearest neighbouring"}) {
+    EXPECT_NE(table.out.find(part), std::string::npos) << part;
+  }
+}
+
+TEST_F(Cli, EvalRefusesBadManifestsWithALocation) {
+  write("bad.json", "{\"format\": \"keypose-dataset\",\n  \"trials\": [,]}");
+  CliRun r = run("eval bad.json -o out.json");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("bad.json:2:14: error:"), std::string::npos) << r.err;
+  write("missing.json", R"({"format": "keypose-dataset", "trials": [
+  {"trial": "x", "category": "walk", "motion_file": "nowhere/x.amc", "ground_truth": "x.json"}]})");
+  CliRun m = run("eval missing.json -o out.json");
+  EXPECT_EQ(m.exit_code, 1);
+  EXPECT_NE(m.err.find("missing.json:2:4: error: trial x: file not found"), std::string::npos) << m.err;
+  EXPECT_NE(m.err.find("../shared/data/cmu"), std::string::npos) << "the hint says where the CMU files belong";
+  for (const std::string& f : files()) EXPECT_NE(f, "out.json") << "no partial output";
+}
+
+TEST_F(Cli, EvalAndLabelUsageErrors) {
+  write("m.json", R"({"format": "keypose-dataset", "trials": [{"trial": "x", "category": "c", "motion_file": "x", "ground_truth": "g"}]})");
+  EXPECT_EQ(run("eval m.json --setting nosuch:mode=max").exit_code, 2);
+  EXPECT_EQ(run("eval m.json --setting gv:mode=sideways").exit_code, 2);
+  EXPECT_EQ(run("eval m.json --interval median").exit_code, 2);
+  EXPECT_EQ(run("eval m.json -o out.xyz").exit_code, 2);
+  EXPECT_EQ(run("eval m.json --chart out.pdf").exit_code, 2);
+  CliRun l = run("label violin '" + sample + "'");
+  EXPECT_EQ(l.exit_code, 2);
+  EXPECT_NE(l.err.find("known rules: walk, run, charleston, soccer-kick, baseball-pitch"), std::string::npos) << l.err;
+}
+
+TEST_F(Cli, EvalOfThePaperTrials) {
+  KEYPOSE_REQUIRE_SHARED(cmu, "asf-amc");
+  const std::string manifest = (test::source_dir() / "data/manifests/paper_trials.json").string();
+  CliRun r = run("eval '" + manifest + "' --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["trials"].size(), 12u);
+  EXPECT_EQ(j["summary"]["categories"].size(), 5u);
+  for (const auto& t : j["trials"]) {
+    for (const auto& x : t["results"]) EXPECT_EQ(x["truths"], t["truth_frames"].size());
+  }
+}
+
 }  // namespace
 }  // namespace keypose

@@ -1,0 +1,77 @@
+// The labelling rules on the real CMU takes (skipped without ../shared): the counts and the
+// kinds of event each rule finds, as checked by looking at stick figures of every label
+// (data/groundtruth/README.md).
+#include "keypose/evaluation/labelling_rules.hpp"
+
+#include <gtest/gtest.h>
+
+#include "keypose/evaluation/kinematic_signals.hpp"
+#include "test_support.hpp"
+
+namespace keypose {
+namespace {
+
+std::vector<LabelledFrame> label(const std::string& rule, const std::string& file, std::optional<double> fps = {}) {
+  MotionOpenOptions o;
+  o.fps = fps;
+  Result<LabellingMotion> m = load_labelling_motion(file, o);
+  EXPECT_TRUE(m.ok()) << m.error().to_string();
+  if (!m) return {};
+  const LabellingRule* r = find_labelling_rule(rule);
+  EXPECT_NE(r, nullptr);
+  Result<std::vector<LabelledFrame>> out = r->apply(*m);
+  EXPECT_TRUE(out.ok()) << out.error().to_string();
+  return out.ok() ? *out : std::vector<LabelledFrame>{};
+}
+
+TEST(LabellingRules, WalkHeelStrikesAlternateFeet) {
+  KEYPOSE_REQUIRE_SHARED(file, "asf-amc/07_03.amc");
+  const std::vector<LabelledFrame> l = label("walk", file);
+  ASSERT_EQ(l.size(), 5u);
+  for (std::size_t i = 1; i < l.size(); ++i) {
+    EXPECT_NE(l[i].label, l[i - 1].label) << "feet alternate";
+    const double step = static_cast<double>(l[i].frame - l[i - 1].frame) / 120.0;
+    EXPECT_GT(step, 0.45);  // a walking step lasts about half a second
+    EXPECT_LT(step, 0.75);
+  }
+}
+
+TEST(LabellingRules, RunStepsAreShorter) {
+  KEYPOSE_REQUIRE_SHARED(file, "asf-amc/09_01.amc");
+  const std::vector<LabelledFrame> l = label("run", file);
+  ASSERT_EQ(l.size(), 3u);
+  for (std::size_t i = 1; i < l.size(); ++i) EXPECT_LT(static_cast<double>(l[i].frame - l[i - 1].frame) / 120.0, 0.45);
+}
+
+TEST(LabellingRules, SoccerKickOrder) {
+  KEYPOSE_REQUIRE_SHARED(file, "asf-amc/10_05.amc");
+  const std::vector<LabelledFrame> l = label("soccer-kick", file);
+  ASSERT_EQ(l.size(), 6u);
+  EXPECT_EQ(l.front().label, "upright posture");
+  EXPECT_NE(l[4].label.find("kick"), std::string::npos);
+  EXPECT_NE(l[5].label.find("follow-through"), std::string::npos);
+  EXPECT_NE(l[3].label.find("left foot down"), std::string::npos) << "the plant foot of a right-footed kick";
+}
+
+TEST(LabellingRules, TwoPitchesGiveTenKeyposesInOrder) {
+  KEYPOSE_REQUIRE_SHARED(file, "asf-amc/124_02.amc");
+  const std::vector<LabelledFrame> l = label("baseball-pitch", file);
+  ASSERT_EQ(l.size(), 10u);
+  const char* order[] = {"upright", "completion of leg flexion", "leg extended", "stride leg planted", "follow-through"};
+  for (std::size_t i = 0; i < l.size(); ++i) EXPECT_EQ(l[i].label.rfind(order[i % 5], 0), 0u) << l[i].label;
+  for (std::size_t i = 1; i < l.size(); ++i) EXPECT_LT(l[i - 1].frame, l[i].frame);
+}
+
+TEST(LabellingRules, CharlestonFootUps) {
+  KEYPOSE_REQUIRE_SHARED(file, "asf-amc/93_04.amc");
+  const std::vector<LabelledFrame> l = label("charleston", file, 60.0);
+  ASSERT_EQ(l.size(), 10u);
+  int left = 0;
+  for (const LabelledFrame& f : l) left += f.label.rfind("left", 0) == 0 ? 1 : 0;
+  EXPECT_EQ(left, 4);
+}
+
+TEST(LabellingRules, UnknownRule) { EXPECT_EQ(find_labelling_rule("violin"), nullptr); }
+
+}  // namespace
+}  // namespace keypose
