@@ -32,8 +32,8 @@ std::string describe(const KeyposeMethod& method) {
 std::string motion_summary(const MotionAnalysis& a) {
   const MotionHeader& h = a.header;
   std::string out = fmt::format("{}  ({}{})\n", h.file, h.format, h.skeleton_file.empty() ? "" : ", skeleton " + h.skeleton_file);
-  out += fmt::format("  frames     {} at {:g} fps ({}), {:.3f} s; frame indices count from 0\n", a.frame_count, h.fps(),
-                     h.frame_rate_source, static_cast<double>(a.frame_count) * h.frame_time);
+  out += fmt::format("  frames     {}, {:.3f} s at {:g} fps (rate: {}); frame indices count from 0\n", a.frame_count,
+                     static_cast<double>(a.frame_count) * h.frame_time, h.fps(), h.frame_rate_source);
   out += a.first_frame == 0 ? std::string("  skipped    none\n")
                             : fmt::format("  skipped    frames 0..{}: {}\n", a.first_frame - 1, a.skip_reason);
   int substituted = 0;

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake pkg-config git
           nlohmann-json3-dev libcli11-dev libfmt-dev libcairo2-dev
           libgtest-dev libgmock-dev libbenchmark-dev libpugixml-dev libqhull-dev
-          clang libclang-rt-14-dev)
+          clang libclang-rt-14-dev python3)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -120,7 +120,7 @@ Status AmcSource::parse_header() {
   header_.first_frame_number = pending_number_ ? static_cast<int>(*pending_number_) : 1;
 
   Result<FrameRate> rate = resolve_frame_rate(std::nullopt, options_.fps, amc_default_fps,
-                                              "default (AMC has no rate; CMU records at 120 fps)",
+                                              "AMC default, CMU's 120 fps",
                                               SourceLocation{s.name(), 0, 0}, warnings_);
   if (!rate) return std::move(rate).error();
   header_.frame_time = rate->frame_time;

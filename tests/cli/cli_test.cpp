@@ -96,7 +96,7 @@ TEST_F(Cli, ExtractJsonHoldsEverythingDocumented) {
   EXPECT_EQ(j["source"]["file"], sample);
   EXPECT_EQ(j["source"]["format"], "asf/amc");
   EXPECT_EQ(j["frames"]["count"], 316);
-  EXPECT_EQ(j["frames"]["frame_rate_source"], "default (AMC has no rate; CMU records at 120 fps)");
+  EXPECT_EQ(j["frames"]["frame_rate_source"], "AMC default, CMU's 120 fps");
   EXPECT_EQ(j["settings"]["mode"], "max");
   EXPECT_EQ(j["settings"]["literal"], false);
   EXPECT_EQ(j["settings"]["input"]["rest_pose"], "detect and skip");
@@ -184,7 +184,7 @@ TEST_F(Cli, CurveHasOneRowPerFrame) {
 TEST_F(Cli, InfoSummarises) {
   CliRun r = run("info '" + sample + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* part : {"316 at 120 fps", "CMU ASF", "lhumerus", "body points", "left_toe", "ltoes"}) {
+  for (const char* part : {"316, 2.633 s at 120 fps", "CMU ASF", "lhumerus", "body points", "left_toe", "ltoes"}) {
     EXPECT_NE(r.out.find(part), std::string::npos) << part;
   }
   CliRun json = run("info '" + sample + "' --format json");
