@@ -163,6 +163,24 @@ TEST_F(Cli, AmcWithoutItsSkeletonIsAUsageError) {
   EXPECT_NE(r.err.find("--asf"), std::string::npos);
 }
 
+TEST_F(Cli, MappingFileOverridesAndIsChecked) {
+  const std::string mapping = write("map.json", "{\n  \"neck\": \"upperneck\",\n  \"left_toe\": null\n}\n");
+  CliRun r = run("extract '" + sample + "' --format json --mapping '" + mapping + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["body_points"]["count"], 15);
+  EXPECT_EQ(j["body_points"]["mapping"][1]["joint"], "upperneck");
+  EXPECT_EQ(j["body_points"]["mapping"][1]["source"], "mapping file");
+  EXPECT_EQ(j["body_points"]["mapping"][14]["source"], "dropped");
+  EXPECT_EQ(j["settings"]["input"]["mapping_file"], mapping);
+
+  const std::string wrong = write("wrong.json", "{\n  \"neck\": \"Neck\"\n}\n");
+  CliRun bad = run("extract '" + sample + "' --mapping '" + wrong + "'");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_EQ(bad.err.rfind(wrong + ":2:3: error: the mapping names joint 'Neck'", 0), 0u) << bad.err;
+  EXPECT_NE(bad.err.find("lowerneck"), std::string::npos);  // the hint lists the joints
+}
+
 TEST_F(Cli, CurveHasOneRowPerFrame) {
   CliRun r = run("curve '" + sample + "' --points");
   ASSERT_EQ(r.exit_code, 0) << r.err;
