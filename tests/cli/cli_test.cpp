@@ -96,7 +96,7 @@ TEST_F(Cli, ExtractJsonHoldsEverythingDocumented) {
   EXPECT_EQ(j["source"]["file"], sample);
   EXPECT_EQ(j["source"]["format"], "asf/amc");
   EXPECT_EQ(j["frames"]["count"], 316);
-  EXPECT_EQ(j["frames"]["frame_rate_source"], "default (AMC has no rate; CMU records at 120 fps)");
+  EXPECT_EQ(j["frames"]["frame_rate_source"], "AMC default, CMU's 120 fps");
   EXPECT_EQ(j["settings"]["mode"], "max");
   EXPECT_EQ(j["settings"]["literal"], false);
   EXPECT_EQ(j["settings"]["input"]["rest_pose"], "detect and skip");
@@ -163,6 +163,24 @@ TEST_F(Cli, AmcWithoutItsSkeletonIsAUsageError) {
   EXPECT_NE(r.err.find("--asf"), std::string::npos);
 }
 
+TEST_F(Cli, MappingFileOverridesAndIsChecked) {
+  const std::string mapping = write("map.json", "{\n  \"neck\": \"upperneck\",\n  \"left_toe\": null\n}\n");
+  CliRun r = run("extract '" + sample + "' --format json --mapping '" + mapping + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["body_points"]["count"], 15);
+  EXPECT_EQ(j["body_points"]["mapping"][1]["joint"], "upperneck");
+  EXPECT_EQ(j["body_points"]["mapping"][1]["source"], "mapping file");
+  EXPECT_EQ(j["body_points"]["mapping"][14]["source"], "dropped");
+  EXPECT_EQ(j["settings"]["input"]["mapping_file"], mapping);
+
+  const std::string wrong = write("wrong.json", "{\n  \"neck\": \"Neck\"\n}\n");
+  CliRun bad = run("extract '" + sample + "' --mapping '" + wrong + "'");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_EQ(bad.err.rfind(wrong + ":2:3: error: the mapping names joint 'Neck'", 0), 0u) << bad.err;
+  EXPECT_NE(bad.err.find("lowerneck"), std::string::npos);  // the hint lists the joints
+}
+
 TEST_F(Cli, CurveHasOneRowPerFrame) {
   CliRun r = run("curve '" + sample + "' --points");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -184,7 +202,7 @@ TEST_F(Cli, CurveHasOneRowPerFrame) {
 TEST_F(Cli, InfoSummarises) {
   CliRun r = run("info '" + sample + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* part : {"316 at 120 fps", "CMU ASF", "lhumerus", "body points", "left_toe", "ltoes"}) {
+  for (const char* part : {"316, 2.633 s at 120 fps", "CMU ASF", "lhumerus", "body points", "left_toe", "ltoes"}) {
     EXPECT_NE(r.out.find(part), std::string::npos) << part;
   }
   CliRun json = run("info '" + sample + "' --format json");
