@@ -1,10 +1,16 @@
 #include "eval_chart.hpp"
 
+#ifndef KEYPOSE_HAVE_F_MEASURE_CHART
+#define KEYPOSE_HAVE_F_MEASURE_CHART 0
+#endif
+
 #if KEYPOSE_HAVE_F_MEASURE_CHART
 #include "keypose/render/f_measure_chart.hpp"
 #endif
 
 namespace keypose::cli {
+
+bool eval_chart_available() { return KEYPOSE_HAVE_F_MEASURE_CHART != 0; }
 
 Status write_eval_chart(const EvalSetup& setup, const DatasetEvaluation& result, const std::string& path) {
 #if KEYPOSE_HAVE_F_MEASURE_CHART

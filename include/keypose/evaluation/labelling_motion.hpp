@@ -5,9 +5,9 @@
 // kinematics itself, and never computes the generalized variance, so no label can be
 // derived from the signal that is being evaluated.
 //
-// Conventions: y is vertical (up), as in every CMU file; positions are in the file's length
-// units (ASF: inches / 0.45... as the file says; cgspeed BVH: the same numbers). Rules stay
-// unit-free by dividing by body_height.
+// Conventions: y is vertical (up), as in every CMU file; positions are in the length unit the
+// reader gives (inches for CMU ASF/AMC; whatever the file uses for BVH). Rules stay unit-free
+// by dividing by body_height.
 #pragma once
 
 #include <cstddef>
