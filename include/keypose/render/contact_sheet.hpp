@@ -1,0 +1,58 @@
+// A contact sheet: one stick figure per keypose, in a grid, all seen by one camera at one
+// scale and standing on one ground line, with frame number and time under each.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "keypose/core/error.hpp"
+#include "keypose/core/keypose.hpp"
+#include "keypose/render/camera.hpp"
+#include "keypose/render/stick_figure.hpp"
+
+namespace keypose {
+
+struct SheetFigure {
+  StickFigurePose pose;
+  std::string caption;  ///< First line under the figure, e.g. "frame 62 · 0.517 s".
+  KeyposeKind kind = KeyposeKind::maximum;  ///< Second line: a marker and "maximum", "minimum" or "keypose".
+};
+
+struct ContactSheet {
+  std::string title;
+  std::string subtitle;
+  Camera camera;
+  /// Height (along camera.up, world units) of the ground line: usually the lowest body point
+  /// of the clip, so that jumps leave the ground.
+  double ground_height = 0;
+  std::vector<SheetFigure> figures;
+  std::size_t columns = 0;  ///< 0 = as many as figures, at most 8.
+};
+
+/// Where render_contact_sheet puts things, in pixels from the top-left corner.
+struct ContactSheetLayout {
+  double width = 0, height = 0;
+  std::size_t columns = 0, rows = 0;
+  double cell_width = 0, cell_height = 0;
+  double scale = 0;  ///< Pixels per world length unit, the same for every figure.
+  struct Cell {
+    double left = 0, top = 0;  ///< The cell's corner.
+    double centre_x = 0;       ///< Where the figure's pelvis (or centroid) is drawn.
+    double ground_y = 0;       ///< Where the ground line is drawn.
+    double horizontal_offset = 0;  ///< dot(pelvis, camera.right): world x drawn at centre_x.
+  };
+  std::vector<Cell> cells;  ///< One per figure, row by row.
+
+  /// Pixel position of a world point of figure `figure`.
+  [[nodiscard]] std::pair<double, double> project(const ContactSheet& sheet, std::size_t figure, Vec3 world) const;
+};
+
+[[nodiscard]] ContactSheetLayout layout_contact_sheet(const ContactSheet& sheet);
+
+/// Draws the sheet as PNG or SVG (by the extension of `path`) and writes it atomically.
+/// Left limbs are blue, right limbs vermillion, the trunk dark grey; the body points are
+/// dots with a dark rim. A sheet without figures says so in its middle.
+[[nodiscard]] Status render_contact_sheet(const ContactSheet& sheet, const std::string& path);
+
+}  // namespace keypose

@@ -1,0 +1,158 @@
+#include "keypose/render/camera.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <tuple>
+#include <vector>
+
+namespace keypose {
+
+namespace {
+
+Vec3 normalized(Vec3 v) {
+  const double n = norm(v);
+  return n > 0 ? (1.0 / n) * v : v;
+}
+
+/// The component of v across the unit vector `axis`.
+Vec3 across(Vec3 v, Vec3 axis) { return v - dot(v, axis) * axis; }
+
+struct PointIndex {
+  std::span<const BodyPoint> points;
+  [[nodiscard]] std::optional<std::size_t> operator()(BodyPoint p) const {
+    const auto it = std::find(points.begin(), points.end(), p);
+    if (it == points.end()) return std::nullopt;
+    return static_cast<std::size_t>(it - points.begin());
+  }
+};
+
+Vec3 point_at(std::span<const double> frames, std::size_t stride, std::size_t frame, std::size_t index) {
+  const double* p = frames.data() + frame * stride + 3 * index;
+  return {p[0], p[1], p[2]};
+}
+
+/// Snaps to the nearest signed world axis within 30 degrees.
+std::pair<Vec3, std::string> snap_up(Vec3 up) {
+  const double c[3] = {up.x, up.y, up.z};
+  int axis = 0;
+  for (int a = 1; a < 3; ++a) axis = std::abs(c[a]) > std::abs(c[axis]) ? a : axis;
+  if (std::abs(c[axis]) < std::cos(30.0 * degrees_to_radians)) return {up, "tilted"};
+  Vec3 snapped;
+  double* s[3] = {&snapped.x, &snapped.y, &snapped.z};
+  *s[axis] = c[axis] > 0 ? 1 : -1;
+  return {snapped, std::string(c[axis] > 0 ? "+" : "-") + "XYZ"[axis]};
+}
+
+}  // namespace
+
+std::string_view to_string(CameraView view) {
+  switch (view) {
+    case CameraView::front: return "front";
+    case CameraView::side: return "side";
+    case CameraView::automatic: break;
+  }
+  return "auto";
+}
+
+Result<BodyOrientation> estimate_body_orientation(std::span<const double> frames, std::span<const BodyPoint> points) {
+  const PointIndex index{points};
+  std::string missing;
+  for (BodyPoint p : {BodyPoint::head, BodyPoint::left_shoulder, BodyPoint::right_shoulder, BodyPoint::left_knee,
+                      BodyPoint::right_knee, BodyPoint::left_ankle, BodyPoint::right_ankle}) {
+    if (!index(p)) missing += (missing.empty() ? "" : ", ") + std::string(body_point_name(p));
+  }
+  if (!missing.empty()) {
+    return make_error(ErrorKind::bad_input, {}, "cannot tell which way is up and which way the body faces without " + missing,
+                      "map these body points (--mapping) or pass --camera front|side");
+  }
+  const std::size_t stride = 3 * points.size();
+  const std::size_t frame_count = stride == 0 ? 0 : frames.size() / stride;
+  if (frame_count == 0) return make_error(ErrorKind::bad_input, {}, "no frames to orient the camera by");
+
+  auto at = [&](std::size_t f, BodyPoint p) { return point_at(frames, stride, f, *index(p)); };
+  Vec3 up_sum;
+  for (std::size_t f = 0; f < frame_count; ++f) {
+    up_sum = up_sum + (at(f, BodyPoint::head) - 0.5 * (at(f, BodyPoint::left_ankle) + at(f, BodyPoint::right_ankle)));
+  }
+  BodyOrientation o;
+  std::tie(o.up, o.up_axis) = snap_up(normalized(up_sum));
+
+  std::vector<Vec3> lefts(frame_count);
+  Vec3 left_sum;
+  double length_sum = 0;
+  for (std::size_t f = 0; f < frame_count; ++f) {
+    const Vec3 l = (at(f, BodyPoint::left_shoulder) - at(f, BodyPoint::right_shoulder)) +
+                   (at(f, BodyPoint::left_knee) - at(f, BodyPoint::right_knee));
+    lefts[f] = across(l, o.up);
+    left_sum = left_sum + lefts[f];
+    length_sum += norm(lefts[f]);
+  }
+  if (norm(left_sum) >= 0.25 * length_sum) {
+    o.left = normalized(left_sum);
+  } else {
+    // Turning round: the principal direction of the left vectors (power iteration on
+    // their scatter matrix), signed like the first frame's.
+    Vec3 d = norm(lefts[0]) > 0 ? normalized(lefts[0]) : across(Vec3{1, 0, 0}, o.up);
+    for (int iteration = 0; iteration < 50; ++iteration) {
+      Vec3 next;
+      for (const Vec3& l : lefts) next = next + dot(l, d) * l;
+      if (norm(next) == 0) break;
+      d = normalized(next);
+    }
+    o.left = dot(d, lefts[0]) < 0 ? -1.0 * d : d;
+  }
+  if (norm(o.left) == 0) o.left = normalized(across(std::abs(o.up.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}, o.up));
+  o.left = normalized(across(o.left, o.up));
+  o.forward = cross(o.left, o.up);
+  return o;
+}
+
+std::string Camera::description() const {
+  return std::string(view == CameraView::front ? "front view" : "side view, from the right") +
+         (chosen_automatically ? " (auto)" : "") + ", up " + up_axis;
+}
+
+Camera make_camera(const BodyOrientation& o, CameraView view) {
+  Camera c;
+  c.view = view == CameraView::front ? CameraView::front : CameraView::side;
+  c.up = o.up;
+  c.up_axis = o.up_axis;
+  c.right = c.view == CameraView::front ? o.left : o.forward;
+  c.toward_viewer = cross(c.right, c.up);
+  return c;
+}
+
+Result<Camera> choose_camera(std::span<const double> frames, std::span<const BodyPoint> points, CameraView view) {
+  Result<BodyOrientation> o = estimate_body_orientation(frames, points);
+  if (!o) return std::move(o).error();
+  if (view != CameraView::automatic) return make_camera(*o, view);
+
+  // Temporal variance of every point around the body's centroid, along forward and left.
+  const std::size_t j = points.size(), stride = 3 * j, frame_count = frames.size() / stride;
+  std::vector<double> sum_f(j), sum_l(j), sq_f(j), sq_l(j);
+  for (std::size_t f = 0; f < frame_count; ++f) {
+    Vec3 centre;
+    for (std::size_t i = 0; i < j; ++i) centre = centre + point_at(frames, stride, f, i);
+    centre = (1.0 / static_cast<double>(j)) * centre;
+    for (std::size_t i = 0; i < j; ++i) {
+      const Vec3 d = point_at(frames, stride, f, i) - centre;
+      const double a = dot(d, o->forward), b = dot(d, o->left);
+      sum_f[i] += a;
+      sq_f[i] += a * a;
+      sum_l[i] += b;
+      sq_l[i] += b * b;
+    }
+  }
+  double var_forward = 0, var_left = 0;
+  const double n = static_cast<double>(frame_count);
+  for (std::size_t i = 0; i < j; ++i) {
+    var_forward += sq_f[i] / n - (sum_f[i] / n) * (sum_f[i] / n);
+    var_left += sq_l[i] / n - (sum_l[i] / n) * (sum_l[i] / n);
+  }
+  Camera c = make_camera(*o, var_forward >= var_left ? CameraView::side : CameraView::front);
+  c.chosen_automatically = true;
+  return c;
+}
+
+}  // namespace keypose
