@@ -13,6 +13,11 @@ add_library(keypose_cli_support STATIC
 )
 target_link_libraries(keypose_cli_support PUBLIC keypose_evaluation keypose_io keypose_methods keypose_readers CLI11::CLI11 fmt::fmt
                                           PRIVATE keypose_warnings)
+if(KEYPOSE_BUILD_RENDER)
+  target_sources(keypose_cli_support PRIVATE command_plot.cpp command_sheet.cpp figure_poses.cpp picture_text.cpp)
+  target_link_libraries(keypose_cli_support PUBLIC keypose_render)
+  target_compile_definitions(keypose_cli_support PUBLIC KEYPOSE_HAVE_RENDER=1)
+endif()
 
 # `eval --chart` needs the render layer's F-measure chart; without it the flag says so.
 if(TARGET keypose_render AND EXISTS "${PROJECT_SOURCE_DIR}/include/keypose/render/f_measure_chart.hpp")

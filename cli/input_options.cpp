@@ -37,7 +37,7 @@ Json InputOptions::settings_json() const {
   return s;
 }
 
-Result<MotionAnalysis> load_motion(const std::string& path, const InputOptions& options, bool keep_body_points) {
+MotionOpenOptions motion_open_options(const InputOptions& options) {
   MotionOpenOptions open;
   open.asf = options.asf;
   open.fps = options.fps;
@@ -45,7 +45,11 @@ Result<MotionAnalysis> load_motion(const std::string& path, const InputOptions& 
       options.position_channels == "add" ? PositionChannelMode::add : PositionChannelMode::replace;
   open.bvh.root = options.root;
   open.bvh.keep_complete_frames = options.keep_complete_frames;
+  return open;
+}
 
+Result<MotionAnalysis> load_motion(const std::string& path, const InputOptions& options, bool keep_body_points) {
+  const MotionOpenOptions open = motion_open_options(options);
   AnalysisOptions analysis;
   analysis.keep_body_points = keep_body_points;
   analysis.skip_frames = options.skip_frames;

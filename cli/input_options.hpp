@@ -29,6 +29,9 @@ struct InputOptions {
   [[nodiscard]] Json settings_json() const;
 };
 
+/// The reading options the flags describe (for commands that open the file themselves).
+[[nodiscard]] MotionOpenOptions motion_open_options(const InputOptions& options);
+
 /// Opens and analyses `path` with the options. keep_body_points as the command needs.
 [[nodiscard]] Result<MotionAnalysis> load_motion(const std::string& path, const InputOptions& options,
                                                  bool keep_body_points);
