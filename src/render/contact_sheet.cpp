@@ -121,7 +121,12 @@ double legend_width(cairo_t* cr) {
 ContactSheetLayout compute_layout(cairo_t* cr, const ContactSheet& s) {
   ContactSheetLayout l;
   const std::size_t n = s.figures.size();
-  l.columns = s.columns > 0 ? std::min(s.columns, std::max<std::size_t>(n, 1)) : std::clamp<std::size_t>(n, 1, default_max_columns);
+  if (s.columns > 0) {
+    l.columns = std::min(s.columns, std::max<std::size_t>(n, 1));
+  } else {  // as few rows as 8 columns allow, filled evenly: 9 figures are 5 + 4, not 8 + 1
+    const std::size_t rows = std::max<std::size_t>((n + default_max_columns - 1) / default_max_columns, 1);
+    l.columns = std::max<std::size_t>((n + rows - 1) / rows, 1);
+  }
   l.rows = n == 0 ? 1 : (n + l.columns - 1) / l.columns;
   l.cell_width = cell_width;
   l.cell_height = cell_height;

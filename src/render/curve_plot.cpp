@@ -24,7 +24,7 @@ constexpr Font subtitle_font{12.5, false};
 constexpr Font tick_font{12, false};
 constexpr Font axis_label_font{13, false};
 constexpr Font legend_font{12.5, false};
-constexpr double marker_size = 6.5;
+constexpr double marker_size = 7;
 constexpr double truth_band_alpha = 0.16;
 constexpr double min_skipped_width = 3;
 

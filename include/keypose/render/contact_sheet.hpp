@@ -27,7 +27,7 @@ struct ContactSheet {
   /// of the clip, so that jumps leave the ground.
   double ground_height = 0;
   std::vector<SheetFigure> figures;
-  std::size_t columns = 0;  ///< 0 = as many as figures, at most 8.
+  std::size_t columns = 0;  ///< 0 = automatic: the fewest rows of at most 8, filled evenly.
 };
 
 /// Where render_contact_sheet puts things, in pixels from the top-left corner.
