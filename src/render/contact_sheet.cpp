@@ -140,7 +140,7 @@ ContactSheetLayout compute_layout(cairo_t* cr, const ContactSheet& s) {
   const double usable_half_width = cell_width / 2 - 10;
   l.scale = std::min(e.height > 0 ? figure_height / e.height : 1.0,
                      e.half_width > 0 ? usable_half_width / e.half_width : 1.0);
-  const double grid_left = (l.width - grid_width) / 2;
+  const double grid_left = margin;  // aligned with the title
   for (std::size_t i = 0; i < n; ++i) {
     ContactSheetLayout::Cell c;
     c.left = grid_left + static_cast<double>(i % l.columns) * cell_width;
@@ -177,7 +177,9 @@ void draw_figure(cairo_t* cr, const ContactSheet& s, const ContactSheetLayout& l
     if (const auto at = pose.position(j)) items.push_back({depth(*at) + nudge, Primitive::dot, j, j, body_side(j)});
   }
   const auto circle = head_circle(pose, head_radius);
-  if (circle) items.push_back({depth(circle->first), Primitive::head, FigureJoint::head, FigureJoint::head, BodySide::centre});
+  // The head covers the end of the head-neck bone, and its dot sits on the head.
+  if (circle) items.push_back({depth(*pose.position(FigureJoint::head)) + 0.5 * nudge, Primitive::head, FigureJoint::head,
+                               FigureJoint::head, BodySide::centre});
   std::stable_sort(items.begin(), items.end(), [](const Primitive& x, const Primitive& y) { return x.depth < y.depth; });
 
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
