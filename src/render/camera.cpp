@@ -46,15 +46,6 @@ std::pair<Vec3, std::string> snap_up(Vec3 up) {
 
 }  // namespace
 
-std::string_view to_string(CameraView view) {
-  switch (view) {
-    case CameraView::front: return "front";
-    case CameraView::side: return "side";
-    case CameraView::automatic: break;
-  }
-  return "auto";
-}
-
 Result<BodyOrientation> estimate_body_orientation(std::span<const double> frames, std::span<const BodyPoint> points) {
   const PointIndex index{points};
   std::string missing;

@@ -5,8 +5,6 @@
 
 namespace keypose {
 
-std::string_view to_string(ImageFormat format) { return format == ImageFormat::png ? "png" : "svg"; }
-
 Result<ImageFormat> image_format_for_path(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) {

@@ -6,7 +6,6 @@
 #include <cstddef>
 #include <span>
 #include <string>
-#include <string_view>
 
 #include "keypose/core/body_points.hpp"
 #include "keypose/core/error.hpp"
@@ -19,8 +18,6 @@ enum class CameraView {
   side,       ///< Looking at the performer's right side: they face the picture's right.
   automatic,  ///< Side or front, whichever plane holds more of the motion (see choose_camera).
 };
-
-[[nodiscard]] std::string_view to_string(CameraView view);  ///< "front", "side", "auto"
 
 /// Directions of the body over a clip, unit vectors in world axes.
 struct BodyOrientation {

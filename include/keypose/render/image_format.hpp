@@ -2,15 +2,12 @@
 #pragma once
 
 #include <string>
-#include <string_view>
 
 #include "keypose/core/error.hpp"
 
 namespace keypose {
 
 enum class ImageFormat { png, svg };
-
-[[nodiscard]] std::string_view to_string(ImageFormat format);  ///< "png" / "svg"
 
 /// From the extension of `path` (.png or .svg, any case). Anything else is a usage error
 /// that names the two choices, so commands can refuse a bad -o before reading any input.
