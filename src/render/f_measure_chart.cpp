@@ -27,6 +27,7 @@ constexpr double separator_gap = 14;  ///< Extra space where a divider is drawn.
 constexpr double plot_width = 620;    ///< F = 0 to F = 1.
 constexpr double value_room = 40;     ///< Right of F = 1, for the value of a full bar.
 constexpr double swatch = 14;
+constexpr double repeat_legend_height = 900;  ///< Taller charts repeat the legend under the axis.
 
 constexpr Rgb series_colours[] = {okabe_ito::blue,           okabe_ito::orange,   okabe_ito::bluish_green,
                                   okabe_ito::vermillion,     okabe_ito::sky_blue, okabe_ito::reddish_purple,
@@ -112,6 +113,12 @@ Layout compute_layout(cairo_t* cr, const FMeasureChart& c) {
   }
   f.plot_bottom = top - group_gap / 2;
   f.height = std::ceil(f.plot_bottom + 56);
+  if (f.height > repeat_legend_height && !l.legend.empty()) {
+    const double shift = f.plot_bottom + 60 - l.legend.front().y;
+    const std::size_t n = l.legend.size();
+    for (std::size_t i = 0; i < n; ++i) l.legend.push_back({l.legend[i].series, l.legend[i].x, l.legend[i].y + shift});
+    f.height = std::ceil(l.legend.back().y + swatch + margin);
+  }
   return l;
 }
 

@@ -102,6 +102,10 @@ TEST_F(FMeasureChartTest, ManySeriesAndGroupsStayApart) {
     white += same_colour(png->at(x, hatched.top + hatched.height / 2), greys::white, 0.15) ? 1 : 0;
   }
   EXPECT_GT(white, 0) << "series 9 is hatched";
+  // So tall a chart repeats its legend under the axis: one swatch more per series.
+  const std::string svg = path("many.svg");
+  ASSERT_TRUE(render_f_measure_chart(chart, svg).ok());
+  EXPECT_EQ(count_svg_paths(svg, "fill", f_measure_series_colour(5)), 20 + 2);  // used by series 5 only
 }
 
 TEST_F(FMeasureChartTest, InconsistentChartsAreRefusedAndWriteNothing) {

@@ -1,6 +1,7 @@
 // F-measure per trial or category for each pattern or method: the paper's Fig. 4, drawn as
 // horizontal grouped bars so that 10+ series and ~20 groups with long names stay readable
-// (group names on the left, one bar per series, its value at its end).
+// (group names on the left, one bar per series, its value at its end; charts taller than
+// 900 px repeat the legend at the bottom).
 #pragma once
 
 #include <cstddef>
