@@ -141,6 +141,24 @@ Layout compute_layout(cairo_t* cr, const CurvePlot& p) {
   return l;
 }
 
+/// A grey rectangle with diagonal hatching: the mark of skipped frames.
+void draw_hatched(cairo_t* cr, double x0, double y0, double x1, double y1) {
+  cairo_save(cr);
+  cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
+  cairo_clip(cr);
+  set_colour(cr, greys::shade);
+  cairo_paint(cr);
+  set_colour(cr, greys::raw_curve);
+  cairo_set_line_width(cr, 0.8);
+  const double h = y1 - y0;
+  for (double x = x0 - h; x < x1; x += 8) {
+    cairo_move_to(cr, x, y1);
+    cairo_line_to(cr, x + h, y0);
+  }
+  cairo_stroke(cr);
+  cairo_restore(cr);
+}
+
 void draw_swatch(cairo_t* cr, const LegendEntry& e) {
   const double x0 = e.x, x1 = e.x + swatch_width, y = e.y, xm = (x0 + x1) / 2;
   cairo_new_path(cr);
@@ -178,33 +196,16 @@ void draw_swatch(cairo_t* cr, const LegendEntry& e) {
       cairo_rectangle(cr, x0 + 4, y - 8, swatch_width - 8, 16);
       cairo_fill(cr);
       break;
-    case Swatch::skipped:
-      set_colour(cr, greys::shade);
-      cairo_rectangle(cr, x0 + 4, y - 8, swatch_width - 8, 16);
-      cairo_fill(cr);
-      break;
+    case Swatch::skipped: draw_hatched(cr, x0 + 4, y - 8, x1 - 4, y + 8); break;
   }
 }
 
-/// Shaded span with diagonal hatching, clipped to the plot.
+/// A skipped span over the plot's height, never narrower than min_skipped_width.
 void draw_skipped(cairo_t* cr, const CurvePlotLayout& f, const TimeSpan& span) {
-  double x0 = std::max(f.x(span.begin), f.plot_left);
+  const double x0 = std::max(f.x(span.begin), f.plot_left);
   double x1 = std::min(f.x(span.end), f.plot_right);
   if (x1 - x0 < min_skipped_width) x1 = std::min(x0 + min_skipped_width, f.plot_right);
-  cairo_save(cr);
-  cairo_rectangle(cr, x0, f.plot_top, x1 - x0, f.plot_bottom - f.plot_top);
-  cairo_clip(cr);
-  set_colour(cr, greys::shade);
-  cairo_paint(cr);
-  set_colour(cr, greys::raw_curve);
-  cairo_set_line_width(cr, 0.8);
-  const double h = f.plot_bottom - f.plot_top;
-  for (double x = x0 - h; x < x1; x += 8) {
-    cairo_move_to(cr, x, f.plot_bottom);
-    cairo_line_to(cr, x + h, f.plot_top);
-  }
-  cairo_stroke(cr);
-  cairo_restore(cr);
+  draw_hatched(cr, x0, f.plot_top, x1, f.plot_bottom);
 }
 
 void draw_curve(cairo_t* cr, const CurvePlotLayout& f, const std::vector<double>& times,
