@@ -69,11 +69,13 @@ if(KEYPOSE_BUILD_RENDER)
     render/curve_plot_test.cpp
     render/f_measure_chart_test.cpp
     render/stick_figure_test.cpp
+    render/lsan_suppressions.cpp
   )
   target_link_libraries(render_tests PRIVATE keypose_render PkgConfig::CAIRO pugixml::pugixml)
 
   keypose_add_test_program(render_cli_tests
     cli/render_cli_test.cpp
+    render/lsan_suppressions.cpp
   )
   target_link_libraries(render_cli_tests PRIVATE keypose_render PkgConfig::CAIRO pugixml::pugixml
                                                  nlohmann_json::nlohmann_json)

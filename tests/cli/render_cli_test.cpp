@@ -37,8 +37,11 @@ class RenderCli : public test::PictureTest {
  protected:
   CliRun run(const std::string& args) {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string command = std::string("cd '") + dir_.string() + "' && '" + KEYPOSE_BINARY + "' " + args + " >'" +
-                                out.string() + "' 2>'" + err.string() + "'";
+    // Under AddressSanitizer, fontconfig's caches are not a leak of ours (no effect otherwise).
+    const std::string suppressions = (test::source_dir() / "tests" / "render" / "fontconfig.supp").string();
+    const std::string command = std::string("cd '") + dir_.string() +
+                                "' && LSAN_OPTIONS=print_suppressions=0:suppressions='" + suppressions + "' '" +
+                                KEYPOSE_BINARY + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
     const int status = std::system(command.c_str());
     CliRun r;
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
