@@ -1,16 +1,20 @@
 #!/usr/bin/env bash
-# Regenerates the README's pictures (docs/images/) from the bundled CMU walk 07_01.
+# Regenerates the README's pictures (docs/images/): the GV curve and the contact sheet of the
+# bundled CMU walk 07_01 (with its ground truth, data/groundtruth/07_01.json), and the F-measure
+# chart of the paper's trials (needs the CMU corpus in ../shared/data/cmu; kept as it is without).
 #   scripts/make_pictures.sh [BUILD_DIR]     (default: build; set up and built there if needed)
-# The curve shows the ground truth too once data/groundtruth/07_01.json exists.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
 [ -x "$build/cli/keypose" ] || scripts/setup.sh "$build"
 keypose="$build/cli/keypose"
 
-truth=()
-if [ -f data/groundtruth/07_01.json ]; then truth=(--truth data/groundtruth/07_01.json); fi
 mkdir -p docs/images
-"$keypose" plot data/sample/07_01.amc --mode both "${truth[@]}" -o docs/images/curve.png
+"$keypose" plot data/sample/07_01.amc --mode both --truth data/groundtruth/07_01.json -o docs/images/curve.png
 "$keypose" sheet data/sample/07_01.amc --mode both -o docs/images/sheet.png
-ls -l docs/images/curve.png docs/images/sheet.png
+if [ -d ../shared/data/cmu ]; then
+  "$keypose" eval data/manifests/paper_trials.json --with-literal --chart docs/images/chart.png --format csv >/dev/null
+else
+  echo "make_pictures: ../shared/data/cmu is not there: docs/images/chart.png left as it is" >&2
+fi
+ls -l docs/images/*.png

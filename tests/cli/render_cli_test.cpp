@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "keypose/render/f_measure_chart.hpp"
 #include "render/picture_test_support.hpp"
 #include "test_support.hpp"
 
@@ -189,6 +190,23 @@ TEST_F(RenderCli, SheetOfABvhWithATPose) {
   const auto keys = nlohmann::json::parse(e.out)["keyposes"];
   EXPECT_EQ(count_svg_paths(dir_ / "sheet.svg", "fill", okabe_ito::blue), 7 * static_cast<int>(keys.size()));
   for (const auto& k : keys) EXPECT_GT(k["frame"].get<int>(), 0);  // never the T-pose
+}
+
+TEST_F(RenderCli, EvalChartHasOneBarPerNonZeroF) {
+  KEYPOSE_REQUIRE_SHARED(corpus, ".");
+  const std::string manifest = (test::source_dir() / "data" / "manifests" / "paper_trials.json").string();
+  CliRun r = run("eval '" + manifest + "' --chart chart.svg --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json summary = nlohmann::json::parse(r.out)["summary"];
+  std::vector<int> bars(3, 1);  // the legend's swatch
+  auto count = [&](const nlohmann::json& row) {
+    for (std::size_t s = 0; s < 3; ++s) bars[s] += row[s].is_number() && row[s].get<double>() > 0 ? 1 : 0;
+  };
+  for (const auto& c : summary["categories"]) count(c["mean_f"]);
+  count(summary["mean_of_category_means"]);
+  for (std::size_t s = 0; s < 3; ++s) {
+    EXPECT_EQ(count_svg_paths(dir_ / "chart.svg", "fill", f_measure_series_colour(s)), bars[s]) << "series " << s;
+  }
 }
 
 }  // namespace
