@@ -1,5 +1,6 @@
 // keypose plot: the GV curve of one motion with its keyposes (and ground truth) as PNG or SVG.
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 

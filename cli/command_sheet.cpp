@@ -1,5 +1,7 @@
 // keypose sheet: a contact sheet of stick figures, one per keypose, as PNG or SVG.
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include <fmt/format.h>
