@@ -43,6 +43,7 @@ add_library(keypose_methods
   methods/gv_method.cpp
   methods/method_parameters.cpp
   methods/method_registry.cpp
+  methods/pose_trajectory.cpp
 )
 add_library(keypose::methods ALIAS keypose_methods)
 target_link_libraries(keypose_methods PUBLIC keypose_core nlohmann_json::nlohmann_json PRIVATE keypose_warnings)

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace keypose {
 
@@ -59,6 +60,47 @@ Result<bool> flag_parameter(const std::string& method, const MethodParameters& p
   if (it->second == "true" || it->second == "1" || it->second == "yes") return true;
   if (it->second == "false" || it->second == "0" || it->second == "no") return false;
   return usage(method + ": " + key + "=" + it->second + " is not true or false");
+}
+
+Result<std::optional<std::size_t>> count_parameter(const std::string& method, const MethodParameters& parameters,
+                                                   const std::string& key, std::size_t minimum) {
+  const auto it = parameters.find(key);
+  if (it == parameters.end()) return std::optional<std::size_t>();
+  std::size_t value = 0;
+  const std::string& text = it->second;
+  const auto [stop, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || stop != text.data() + text.size()) {
+    return usage(method + ": " + key + "=" + text + " is not a whole number");
+  }
+  if (value < minimum) return usage(method + ": " + key + " must be at least " + std::to_string(minimum));
+  return std::optional<std::size_t>(value);
+}
+
+Result<std::string> choice_parameter(const std::string& method, const MethodParameters& parameters,
+                                     const std::string& key, std::initializer_list<const char*> choices,
+                                     const std::string& fallback) {
+  const auto it = parameters.find(key);
+  if (it == parameters.end()) return fallback;
+  std::string list;
+  for (const char* c : choices) {
+    if (it->second == c) return it->second;
+    list += (list.empty() ? "" : ", ") + std::string(c);
+  }
+  return usage(method + ": " + key + "=" + it->second + " is not one of " + list);
+}
+
+Result<std::size_t> requested_count(const std::string& method, std::optional<std::size_t> parameter,
+                                    const MethodRequest& request) {
+  if (parameter) return *parameter;
+  if (request.keypose_count) return *request.keypose_count;
+  return usage(method + " needs the number of keyposes to place",
+               "give --param count=K (eval passes the number of ground-truth keyposes)");
+}
+
+std::string short_number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
 }
 
 }  // namespace keypose

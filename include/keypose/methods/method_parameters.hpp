@@ -1,7 +1,9 @@
 // Reading a method's parameters with clear usage errors.
 #pragma once
 
+#include <cstddef>
 #include <initializer_list>
+#include <optional>
 #include <string>
 
 #include "keypose/core/error.hpp"
@@ -25,5 +27,25 @@ namespace keypose {
 /// "true"/"1"/"yes" or "false"/"0"/"no" (default when absent).
 [[nodiscard]] Result<bool> flag_parameter(const std::string& method, const MethodParameters& parameters,
                                           const std::string& key, bool fallback);
+
+/// The value of `key` as a whole number (nullopt when absent); refuses anything else and
+/// values below `minimum`.
+[[nodiscard]] Result<std::optional<std::size_t>> count_parameter(const std::string& method,
+                                                                 const MethodParameters& parameters,
+                                                                 const std::string& key, std::size_t minimum);
+
+/// The value of `key`, which must be one of `choices` (default when absent).
+[[nodiscard]] Result<std::string> choice_parameter(const std::string& method, const MethodParameters& parameters,
+                                                   const std::string& key, std::initializer_list<const char*> choices,
+                                                   const std::string& fallback);
+
+/// The number of keyposes a count-taking method places: its own `count` parameter when the
+/// user gave one (an explicit choice wins), else the request's (eval sets it to the number of
+/// ground-truth keyposes). Neither is a usage error naming the parameter.
+[[nodiscard]] Result<std::size_t> requested_count(const std::string& method, std::optional<std::size_t> parameter,
+                                                  const MethodRequest& request);
+
+/// A number as parameters are written and labels show it: printf's %g.
+[[nodiscard]] std::string short_number(double value);
 
 }  // namespace keypose
