@@ -44,6 +44,7 @@ add_library(keypose_methods
   methods/method_parameters.cpp
   methods/method_registry.cpp
   methods/pose_trajectory.cpp
+  methods/uniform_method.cpp
 )
 add_library(keypose::methods ALIAS keypose_methods)
 target_link_libraries(keypose_methods PUBLIC keypose_core nlohmann_json::nlohmann_json PRIVATE keypose_warnings)

@@ -35,6 +35,7 @@ target_link_libraries(reader_tests PRIVATE keypose_readers)
 keypose_add_test_program(method_tests
   methods/method_registry_test.cpp
   methods/pose_trajectory_test.cpp
+  methods/uniform_method_test.cpp
 )
 target_link_libraries(method_tests PRIVATE keypose_methods)
 

@@ -2,6 +2,7 @@
 
 #include "keypose/methods/gv_method.hpp"
 #include "keypose/methods/keypose_method.hpp"
+#include "keypose/methods/uniform_method.hpp"
 
 namespace keypose {
 
@@ -13,6 +14,7 @@ using Factory = std::function<Result<std::unique_ptr<KeyposeMethod>>(const Metho
 const std::vector<std::pair<std::string, Factory>>& registry() {
   static const std::vector<std::pair<std::string, Factory>> methods = {
       {"gv", GvMethod::create},
+      {"uniform", UniformMethod::create},
   };
   return methods;
 }
