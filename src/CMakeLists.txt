@@ -40,6 +40,7 @@ add_library(keypose::io ALIAS keypose_io)
 target_link_libraries(keypose_io PUBLIC keypose_core nlohmann_json::nlohmann_json PRIVATE keypose_warnings)
 
 add_library(keypose_methods
+  methods/curve_simplification_method.cpp
   methods/gv_method.cpp
   methods/method_parameters.cpp
   methods/method_registry.cpp

@@ -33,6 +33,7 @@ keypose_add_test_program(reader_tests
 target_link_libraries(reader_tests PRIVATE keypose_readers)
 
 keypose_add_test_program(method_tests
+  methods/curve_simplification_method_test.cpp
   methods/method_registry_test.cpp
   methods/pose_trajectory_test.cpp
   methods/uniform_method_test.cpp

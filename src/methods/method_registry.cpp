@@ -1,5 +1,6 @@
 #include <functional>
 
+#include "keypose/methods/curve_simplification_method.hpp"
 #include "keypose/methods/gv_method.hpp"
 #include "keypose/methods/keypose_method.hpp"
 #include "keypose/methods/uniform_method.hpp"
@@ -14,6 +15,7 @@ using Factory = std::function<Result<std::unique_ptr<KeyposeMethod>>(const Metho
 const std::vector<std::pair<std::string, Factory>>& registry() {
   static const std::vector<std::pair<std::string, Factory>> methods = {
       {"gv", GvMethod::create},
+      {"simplify", CurveSimplificationMethod::create},
       {"uniform", UniformMethod::create},
   };
   return methods;

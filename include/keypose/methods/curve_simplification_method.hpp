@@ -1,0 +1,66 @@
+// Curve simplification (Lim & Thalmann 2001): the pose trajectory (see pose_trajectory.hpp) is
+// simplified as a polyline is by Ramer-Douglas-Peucker. A segment between two keys is split at
+// the pose farthest from its chord while that distance exceeds epsilon; every segment ends in a
+// key at both sides, so the first and last kept frames are always keys.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "keypose/methods/keypose_method.hpp"
+#include "keypose/methods/pose_trajectory.hpp"
+
+namespace keypose {
+
+/// What "distance from the chord" means between keys a and b.
+enum class ChordDistance {
+  segment,  ///< To the nearest point of the straight segment from pose a to pose b (the
+            ///< geometric curve simplification of Lim & Thalmann; time plays no part).
+  time,     ///< To the pose linearly interpolated in time, p_a + (i - a)/(b - a) (p_b - p_a):
+            ///< the error of Roberts et al.'s salient poses, so the greedy split is the
+            ///< heuristic counterpart of their optimal selection.
+};
+[[nodiscard]] std::string_view to_string(ChordDistance distance);  ///< "segment" / "time"
+
+/// Distance (RMS over points, length) of pose i from the chord between poses a and b.
+/// Precondition: a <= i <= b < trajectory.pose_count.
+[[nodiscard]] double chord_distance(const PoseTrajectory& trajectory, std::size_t a, std::size_t b, std::size_t i,
+                                    ChordDistance distance);
+
+/// Indices of the keys, ascending, the first and last pose included (a single key for a
+/// single pose, none for none). A segment is split while its farthest pose is strictly farther
+/// than `epsilon` (length); among equally far poses the earliest wins.
+[[nodiscard]] std::vector<std::size_t> simplify_pose_curve(const PoseTrajectory& trajectory, double epsilon,
+                                                           ChordDistance distance);
+
+struct CurveSimplificationSettings {
+  /// epsilon as a fraction of the motion's pose_spread (so it adapts to units and to how much
+  /// the motion moves). Default: see docs/methods.md.
+  double epsilon_fraction = 0.5;
+  ChordDistance distance = ChordDistance::segment;
+  /// Also report the first and last kept frames, which are keys whatever the motion does.
+  bool report_ends = false;
+};
+
+class CurveSimplificationMethod final : public KeyposeMethod {
+ public:
+  explicit CurveSimplificationMethod(CurveSimplificationSettings settings) : settings_(settings) {}
+  /// Parameters: epsilon=FRACTION of the pose spread (default 0.5, >= 0), chord=segment|time
+  /// (default segment), ends=true|false (default false).
+  [[nodiscard]] static Result<std::unique_ptr<KeyposeMethod>> create(const MethodParameters& parameters);
+
+  [[nodiscard]] std::string name() const override { return "simplify"; }
+  [[nodiscard]] std::string label() const override;
+  [[nodiscard]] nlohmann::ordered_json settings() const override;
+  [[nodiscard]] bool needs_body_points() const override { return true; }
+  [[nodiscard]] Result<std::vector<Keypose>> extract(const MotionAnalysis& analysis,
+                                                     const MethodRequest& request) const override;
+
+ private:
+  CurveSimplificationSettings settings_;
+};
+
+}  // namespace keypose

@@ -1,0 +1,120 @@
+#include "keypose/methods/curve_simplification_method.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "keypose/methods/method_parameters.hpp"
+#include "keypose/methods/plain_keypose.hpp"
+
+namespace keypose {
+
+std::string_view to_string(ChordDistance distance) {
+  return distance == ChordDistance::segment ? "segment" : "time";
+}
+
+double chord_distance(const PoseTrajectory& trajectory, std::size_t a, std::size_t b, std::size_t i,
+                      ChordDistance distance) {
+  const std::span<const double> pa = trajectory.pose(a);
+  const std::span<const double> pb = trajectory.pose(b);
+  const std::span<const double> p = trajectory.pose(i);
+  double t = 0;
+  if (distance == ChordDistance::time) {
+    t = b > a ? static_cast<double>(i - a) / static_cast<double>(b - a) : 0.0;
+  } else {
+    double along = 0, length2 = 0;
+    for (std::size_t c = 0; c < p.size(); ++c) {
+      const double v = pb[c] - pa[c];
+      along += (p[c] - pa[c]) * v;
+      length2 += v * v;
+    }
+    t = length2 > 0 ? std::clamp(along / length2, 0.0, 1.0) : 0.0;
+  }
+  double sum = 0;
+  for (std::size_t c = 0; c < p.size(); ++c) {
+    const double r = p[c] - pa[c] - t * (pb[c] - pa[c]);
+    sum += r * r;
+  }
+  return std::sqrt(sum / static_cast<double>(trajectory.point_count));
+}
+
+std::vector<std::size_t> simplify_pose_curve(const PoseTrajectory& trajectory, double epsilon,
+                                             ChordDistance distance) {
+  const std::size_t n = trajectory.pose_count;
+  if (n == 0) return {};
+  std::vector<bool> is_key(n, false);
+  is_key.front() = is_key.back() = true;
+  // An explicit stack instead of recursion: a trajectory can be split thousands of times deep.
+  std::vector<std::pair<std::size_t, std::size_t>> pending = {{0, n - 1}};
+  while (!pending.empty()) {
+    const auto [a, b] = pending.back();
+    pending.pop_back();
+    if (b < a + 2) continue;
+    double farthest = -1;
+    std::size_t split = a;
+    for (std::size_t i = a + 1; i < b; ++i) {
+      const double d = chord_distance(trajectory, a, b, i, distance);
+      if (d > farthest) {
+        farthest = d;
+        split = i;
+      }
+    }
+    if (!(farthest > epsilon)) continue;
+    is_key[split] = true;
+    pending.emplace_back(split, b);
+    pending.emplace_back(a, split);
+  }
+  std::vector<std::size_t> keys;
+  for (std::size_t i = 0; i < n; ++i)
+    if (is_key[i]) keys.push_back(i);
+  return keys;
+}
+
+Result<std::unique_ptr<KeyposeMethod>> CurveSimplificationMethod::create(const MethodParameters& p) {
+  const std::string name = "simplify";
+  if (Status st = check_parameters(name, p, {"epsilon", "chord", "ends"}); !st) return std::move(st).error();
+  CurveSimplificationSettings s;
+  Result<double> epsilon = number_parameter(name, p, "epsilon", s.epsilon_fraction, 0);
+  if (!epsilon) return std::move(epsilon).error();
+  Result<std::string> chord = choice_parameter(name, p, "chord", {"segment", "time"}, "segment");
+  if (!chord) return std::move(chord).error();
+  Result<bool> ends = flag_parameter(name, p, "ends", s.report_ends);
+  if (!ends) return std::move(ends).error();
+  s.epsilon_fraction = *epsilon;
+  s.distance = *chord == "time" ? ChordDistance::time : ChordDistance::segment;
+  s.report_ends = *ends;
+  return std::unique_ptr<KeyposeMethod>(new CurveSimplificationMethod(s));
+}
+
+std::string CurveSimplificationMethod::label() const {
+  std::string out = "Curve simplification eps=" + short_number(settings_.epsilon_fraction);
+  if (settings_.distance == ChordDistance::time) out += " (time chord)";
+  return out;
+}
+
+nlohmann::ordered_json CurveSimplificationMethod::settings() const {
+  nlohmann::ordered_json j;
+  j["method"] = "simplify";
+  j["epsilon_fraction_of_pose_spread"] = settings_.epsilon_fraction;
+  j["chord"] = std::string(to_string(settings_.distance));
+  j["report_ends"] = settings_.report_ends;
+  j["pose"] = "16 body points relative to their centroid; RMS point distance";
+  return j;
+}
+
+Result<std::vector<Keypose>> CurveSimplificationMethod::extract(const MotionAnalysis& analysis,
+                                                                const MethodRequest&) const {
+  Result<PoseTrajectory> trajectory = pose_trajectory(analysis, "simplify");
+  if (!trajectory) return std::move(trajectory).error();
+  const double epsilon = settings_.epsilon_fraction * pose_spread(*trajectory);
+  const std::vector<std::size_t> keys = simplify_pose_curve(*trajectory, epsilon, settings_.distance);
+  std::vector<Keypose> out;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const bool end = i == 0 || i + 1 == keys.size();
+    if (end && !settings_.report_ends) continue;
+    out.push_back(plain_keypose(analysis, trajectory->first_frame + keys[i]));
+  }
+  return out;
+}
+
+}  // namespace keypose
