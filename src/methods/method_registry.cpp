@@ -3,6 +3,7 @@
 #include "keypose/methods/curve_simplification_method.hpp"
 #include "keypose/methods/gv_method.hpp"
 #include "keypose/methods/keypose_method.hpp"
+#include "keypose/methods/sequential_clustering_method.hpp"
 #include "keypose/methods/uniform_method.hpp"
 
 namespace keypose {
@@ -16,6 +17,7 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
   static const std::vector<std::pair<std::string, Factory>> methods = {
       {"gv", GvMethod::create},
       {"simplify", CurveSimplificationMethod::create},
+      {"cluster", SequentialClusteringMethod::create},
       {"uniform", UniformMethod::create},
   };
   return methods;
