@@ -45,6 +45,7 @@ add_library(keypose_methods
   methods/method_parameters.cpp
   methods/method_registry.cpp
   methods/pose_trajectory.cpp
+  methods/salient_poses_method.cpp
   methods/sequential_clustering_method.cpp
   methods/uniform_method.cpp
 )

@@ -36,6 +36,7 @@ keypose_add_test_program(method_tests
   methods/curve_simplification_method_test.cpp
   methods/method_registry_test.cpp
   methods/pose_trajectory_test.cpp
+  methods/salient_poses_method_test.cpp
   methods/sequential_clustering_method_test.cpp
   methods/uniform_method_test.cpp
 )

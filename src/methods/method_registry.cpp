@@ -3,6 +3,7 @@
 #include "keypose/methods/curve_simplification_method.hpp"
 #include "keypose/methods/gv_method.hpp"
 #include "keypose/methods/keypose_method.hpp"
+#include "keypose/methods/salient_poses_method.hpp"
 #include "keypose/methods/sequential_clustering_method.hpp"
 #include "keypose/methods/uniform_method.hpp"
 
@@ -18,6 +19,7 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
       {"gv", GvMethod::create},
       {"simplify", CurveSimplificationMethod::create},
       {"cluster", SequentialClusteringMethod::create},
+      {"salient", SalientPosesMethod::create},
       {"uniform", UniformMethod::create},
   };
   return methods;
