@@ -33,6 +33,7 @@ target_compile_options(keypose_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(Qhull REQUIRED)  # libqhull-dev: convex hulls for the kinesphere method
 if(KEYPOSE_BUILD_RENDER)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)

@@ -40,8 +40,11 @@ add_library(keypose::io ALIAS keypose_io)
 target_link_libraries(keypose_io PUBLIC keypose_core nlohmann_json::nlohmann_json PRIVATE keypose_warnings)
 
 add_library(keypose_methods
+  methods/body_axes.cpp
+  methods/convex_hull.cpp
   methods/curve_simplification_method.cpp
   methods/gv_method.cpp
+  methods/kinesphere_method.cpp
   methods/method_parameters.cpp
   methods/method_registry.cpp
   methods/pose_trajectory.cpp
@@ -50,7 +53,8 @@ add_library(keypose_methods
   methods/uniform_method.cpp
 )
 add_library(keypose::methods ALIAS keypose_methods)
-target_link_libraries(keypose_methods PUBLIC keypose_core nlohmann_json::nlohmann_json PRIVATE keypose_warnings)
+target_link_libraries(keypose_methods PUBLIC keypose_core nlohmann_json::nlohmann_json
+                                      PRIVATE keypose_warnings Qhull::qhull_r)
 
 add_library(keypose_evaluation
   evaluation/baseball_pitch_labels.cpp

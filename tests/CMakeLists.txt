@@ -33,14 +33,17 @@ keypose_add_test_program(reader_tests
 target_link_libraries(reader_tests PRIVATE keypose_readers)
 
 keypose_add_test_program(method_tests
+  methods/body_axes_test.cpp
+  methods/convex_hull_test.cpp
   methods/curve_simplification_method_test.cpp
+  methods/kinesphere_method_test.cpp
   methods/method_registry_test.cpp
   methods/pose_trajectory_test.cpp
   methods/salient_poses_method_test.cpp
   methods/sequential_clustering_method_test.cpp
   methods/uniform_method_test.cpp
 )
-target_link_libraries(method_tests PRIVATE keypose_methods)
+target_link_libraries(method_tests PRIVATE keypose_methods keypose_readers)
 
 keypose_add_test_program(io_tests
   io/analysis_json_test.cpp

@@ -3,6 +3,7 @@
 #include "keypose/methods/curve_simplification_method.hpp"
 #include "keypose/methods/gv_method.hpp"
 #include "keypose/methods/keypose_method.hpp"
+#include "keypose/methods/kinesphere_method.hpp"
 #include "keypose/methods/salient_poses_method.hpp"
 #include "keypose/methods/sequential_clustering_method.hpp"
 #include "keypose/methods/uniform_method.hpp"
@@ -17,6 +18,7 @@ using Factory = std::function<Result<std::unique_ptr<KeyposeMethod>>(const Metho
 const std::vector<std::pair<std::string, Factory>>& registry() {
   static const std::vector<std::pair<std::string, Factory>> methods = {
       {"gv", GvMethod::create},
+      {"kinesphere", KinesphereMethod::create},
       {"simplify", CurveSimplificationMethod::create},
       {"cluster", SequentialClusteringMethod::create},
       {"salient", SalientPosesMethod::create},
