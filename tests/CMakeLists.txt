@@ -40,6 +40,7 @@ keypose_add_test_program(method_tests
   methods/method_registry_test.cpp
   methods/pose_trajectory_test.cpp
   methods/salient_poses_method_test.cpp
+  methods/sample_methods_test.cpp
   methods/sequential_clustering_method_test.cpp
   methods/uniform_method_test.cpp
 )

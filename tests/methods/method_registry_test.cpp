@@ -1,5 +1,7 @@
 #include "keypose/methods/keypose_method.hpp"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "keypose/methods/gv_method.hpp"
@@ -28,6 +30,32 @@ TEST(MethodRegistry, BuildsTheGvMethod) {
   ASSERT_TRUE(literal.ok());
   EXPECT_EQ((*literal)->label(), "GV both (literal)");
   EXPECT_TRUE(dynamic_cast<const GvMethod&>(**literal).gv_settings().is_literal());
+}
+
+TEST(MethodRegistry, EveryMethodIsBuiltByItsNameWithDefaults) {
+  const std::vector<std::string> names = method_names();
+  for (const char* expected : {"gv", "kinesphere", "simplify", "cluster", "salient", "uniform"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
+  }
+  for (const std::string& name : names) {
+    auto m = make_method(name);
+    ASSERT_TRUE(m.ok()) << name << ": " << m.error().to_string();
+    EXPECT_EQ((*m)->name(), name);
+    EXPECT_EQ((*m)->settings()["method"], name);
+    EXPECT_FALSE((*m)->label().empty());
+    // Every method refuses a parameter it does not take and says what it takes.
+    auto bad = make_method(name, {{"no_such_parameter", "1"}});
+    ASSERT_FALSE(bad.ok()) << name;
+    EXPECT_EQ(bad.error().kind, ErrorKind::bad_usage);
+    EXPECT_NE(bad.error().message.find(name), std::string::npos);
+  }
+  // The methods that read poses ask the CLI to keep them; the ones that read the GV or
+  // nothing do not.
+  EXPECT_FALSE((*make_method("gv"))->needs_body_points());
+  EXPECT_FALSE((*make_method("uniform"))->needs_body_points());
+  for (const char* name : {"kinesphere", "simplify", "cluster", "salient"}) {
+    EXPECT_TRUE((*make_method(name))->needs_body_points()) << name;
+  }
 }
 
 TEST(MethodRegistry, UsageErrorsSayWhatIsKnown) {
