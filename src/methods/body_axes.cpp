@@ -3,13 +3,12 @@
 #include <cmath>
 #include <optional>
 
+#include "keypose/methods/method_parameters.hpp"
+#include "keypose/methods/pose_trajectory.hpp"
+
 namespace keypose {
 
 namespace {
-
-Error usage(std::string message, std::string hint = {}) {
-  return make_error(ErrorKind::bad_usage, {}, std::move(message), std::move(hint));
-}
 
 Vec3 point(std::span<const double> frame, std::size_t index) {
   return {frame[3 * index], frame[3 * index + 1], frame[3 * index + 2]};
@@ -29,23 +28,18 @@ Vec3 unit(Axis axis, double sign = 1) {
 
 double component(Vec3 v, Axis axis) { return axis == Axis::x ? v.x : (axis == Axis::y ? v.y : v.z); }
 
-bool has_body_points(const MotionAnalysis& analysis) {
-  return analysis.point_count() > 0 && analysis.body_points.size() == analysis.frame_count * 3 * analysis.point_count();
-}
-
 }  // namespace
 
 Result<VerticalAxis> detect_vertical_axis(const MotionAnalysis& analysis) {
-  if (!has_body_points(analysis) || analysis.first_frame >= analysis.frame_count) {
-    return usage("the vertical axis needs the body points of at least one kept frame");
-  }
+  if (Status st = require_body_points(analysis, "the vertical axis"); !st) return std::move(st).error();
+  if (analysis.first_frame >= analysis.frame_count) return usage_error("the vertical axis needs a kept frame");
   std::vector<std::size_t> upper, lower;
   for (BodyPoint p : {BodyPoint::head, BodyPoint::neck, BodyPoint::left_shoulder, BodyPoint::right_shoulder})
     if (auto i = index_of(analysis, p)) upper.push_back(*i);
   for (BodyPoint p : {BodyPoint::left_ankle, BodyPoint::right_ankle, BodyPoint::left_toe, BodyPoint::right_toe})
     if (auto i = index_of(analysis, p)) lower.push_back(*i);
   if (upper.empty() || lower.empty()) {
-    return usage("the vertical axis needs the head, neck or a shoulder, and an ankle or toe");
+    return usage_error("the vertical axis needs the head, neck or a shoulder, and an ankle or toe");
   }
   Vec3 sum;
   for (std::size_t f = analysis.first_frame; f < analysis.frame_count; ++f) {
@@ -73,8 +67,8 @@ Result<VerticalAxis> detect_vertical_axis(const MotionAnalysis& analysis) {
 Result<std::vector<BodyAxes>> body_axes_per_frame(const MotionAnalysis& analysis, const VerticalAxis& vertical) {
   const std::optional<std::size_t> left = index_of(analysis, BodyPoint::left_shoulder);
   const std::optional<std::size_t> right = index_of(analysis, BodyPoint::right_shoulder);
-  if (!left || !right) return usage("body axes need both shoulders among the body points");
-  if (!has_body_points(analysis)) return usage("body axes need the body points of every frame");
+  if (!left || !right) return usage_error("body axes need both shoulders among the body points");
+  if (Status st = require_body_points(analysis, "body axes"); !st) return std::move(st).error();
   const Vec3 up = unit(vertical.axis, vertical.sign);
   // The world's horizontal axes, in the order that makes (frontal, up, lateral) right-handed.
   const Axis after = vertical.axis == Axis::x ? Axis::y : (vertical.axis == Axis::y ? Axis::z : Axis::x);

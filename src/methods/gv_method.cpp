@@ -6,23 +6,9 @@ namespace keypose {
 
 Result<std::unique_ptr<KeyposeMethod>> GvMethod::create(const MethodParameters& p) {
   if (Status st = check_parameters("gv", p, {"mode", "smooth", "prominence", "literal"}); !st) return std::move(st).error();
-  Result<ExtremaSelection> mode = mode_parameter("gv", p, ExtremaSelection::maxima);
-  if (!mode) return std::move(mode).error();
-  Result<bool> literal = flag_parameter("gv", p, "literal", false);
-  if (!literal) return std::move(literal).error();
-  if (*literal) {
-    if (p.contains("smooth") || p.contains("prominence")) {
-      return make_error(ErrorKind::bad_usage, {}, "gv: literal=true takes no smoothing or prominence",
-                        "the literal method is every extremum of the raw GV");
-    }
-    return std::unique_ptr<KeyposeMethod>(new GvMethod(GvKeyposeSettings::literal(*mode)));
-  }
-  const GvKeyposeSettings defaults;
-  Result<double> smooth = number_parameter("gv", p, "smooth", defaults.smoothing_sigma_seconds, 0);
-  if (!smooth) return std::move(smooth).error();
-  Result<double> prominence = number_parameter("gv", p, "prominence", defaults.min_prominence, 0);
-  if (!prominence) return std::move(prominence).error();
-  return std::unique_ptr<KeyposeMethod>(new GvMethod({*mode, *smooth, *prominence}));
+  Result<GvKeyposeSettings> settings = extrema_parameters("gv", p, GvKeyposeSettings{}, "GV");
+  if (!settings) return std::move(settings).error();
+  return std::unique_ptr<KeyposeMethod>(new GvMethod(*settings));
 }
 
 std::string GvMethod::label() const {

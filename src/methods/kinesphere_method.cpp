@@ -6,6 +6,7 @@
 #include "keypose/methods/body_axes.hpp"
 #include "keypose/methods/convex_hull.hpp"
 #include "keypose/methods/method_parameters.hpp"
+#include "keypose/methods/pose_trajectory.hpp"
 
 namespace keypose {
 
@@ -32,10 +33,7 @@ std::string_view to_string(KinesphereShape shape) { return shape == KinesphereSh
 std::string_view to_string(BoxAxes axes) { return axes == BoxAxes::body ? "body" : "world"; }
 
 Result<std::vector<double>> kinesphere_volumes(const MotionAnalysis& analysis, KinesphereShape shape, BoxAxes axes) {
-  if (analysis.point_count() == 0 || analysis.body_points.size() != analysis.frame_count * 3 * analysis.point_count()) {
-    return make_error(ErrorKind::bad_usage, {}, "kinesphere needs the body points of every frame",
-                      "analyse the motion with AnalysisOptions::keep_body_points = true");
-  }
+  if (Status st = require_body_points(analysis, "kinesphere"); !st) return std::move(st).error();
   std::vector<double> out(analysis.frame_count);
   if (shape == KinesphereShape::hull) {
     for (std::size_t f = 0; f < analysis.frame_count; ++f) {
@@ -74,27 +72,12 @@ Result<std::unique_ptr<KeyposeMethod>> KinesphereMethod::create(const MethodPara
   Result<std::string> axes = choice_parameter(name, p, "axes", {"body", "world"}, "body");
   if (!axes) return std::move(axes).error();
   if (s.shape == KinesphereShape::hull && p.contains("axes")) {
-    return make_error(ErrorKind::bad_usage, {}, "kinesphere: axes applies to volume=box only",
-                      "the hull's volume is the same in every axes");
+    return usage_error("kinesphere: axes applies to volume=box only", "the hull's volume is the same in every axes");
   }
   s.axes = *axes == "world" ? BoxAxes::world : BoxAxes::body;
-  Result<ExtremaSelection> mode = mode_parameter(name, p, ExtremaSelection::maxima);
-  if (!mode) return std::move(mode).error();
-  Result<bool> literal = flag_parameter(name, p, "literal", false);
-  if (!literal) return std::move(literal).error();
-  if (*literal) {
-    if (p.contains("smooth") || p.contains("prominence")) {
-      return make_error(ErrorKind::bad_usage, {}, "kinesphere: literal=true takes no smoothing or prominence",
-                        "the literal method is every extremum of the raw volume");
-    }
-    s.extrema = GvKeyposeSettings::literal(*mode);
-    return std::unique_ptr<KeyposeMethod>(new KinesphereMethod(s));
-  }
-  Result<double> smooth = number_parameter(name, p, "smooth", s.extrema.smoothing_sigma_seconds, 0);
-  if (!smooth) return std::move(smooth).error();
-  Result<double> prominence = number_parameter(name, p, "prominence", s.extrema.min_prominence, 0);
-  if (!prominence) return std::move(prominence).error();
-  s.extrema = {*mode, *smooth, *prominence};
+  Result<GvKeyposeSettings> extrema = extrema_parameters(name, p, s.extrema, "volume");
+  if (!extrema) return std::move(extrema).error();
+  s.extrema = *extrema;
   return std::unique_ptr<KeyposeMethod>(new KinesphereMethod(s));
 }
 

@@ -5,12 +5,18 @@
 
 namespace keypose {
 
-Result<PoseTrajectory> pose_trajectory(const MotionAnalysis& analysis, const std::string& method) {
+Status require_body_points(const MotionAnalysis& analysis, const std::string& method) {
   const std::size_t j = analysis.point_count();
   if (j == 0 || analysis.body_points.size() != analysis.frame_count * 3 * j) {
     return make_error(ErrorKind::bad_usage, {}, method + " needs the body points of every frame",
                       "analyse the motion with AnalysisOptions::keep_body_points = true");
   }
+  return {};
+}
+
+Result<PoseTrajectory> pose_trajectory(const MotionAnalysis& analysis, const std::string& method) {
+  if (Status st = require_body_points(analysis, method); !st) return std::move(st).error();
+  const std::size_t j = analysis.point_count();
   PoseTrajectory out;
   out.first_frame = std::min(analysis.first_frame, analysis.frame_count);
   out.pose_count = analysis.frame_count - out.first_frame;

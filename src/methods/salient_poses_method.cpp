@@ -23,10 +23,6 @@ inline double interpolation_term(double gii, double gaa, double gbb, double gai,
   return gii + s * s * gaa + t * t * gbb - 2.0 * s * gai - 2.0 * t * gib + 2.0 * s * t * gab;
 }
 
-Error usage(std::string message, std::string hint = {}) {
-  return make_error(ErrorKind::bad_usage, {}, std::move(message), std::move(hint));
-}
-
 }  // namespace
 
 InterpolationErrors::InterpolationErrors(const PoseTrajectory& trajectory, std::size_t max_segment)
@@ -231,12 +227,12 @@ Result<SalientSelection> select_salient_poses(const PoseTrajectory& trajectory, 
                                               const SalientOptions& options) {
   const std::size_t n = trajectory.pose_count;
   if (n < 2 || k > n - 2) {
-    return usage("salient: " + std::to_string(k) + " interior keys asked of " + std::to_string(n) + " frames",
+    return usage_error("salient: " + std::to_string(k) + " interior keys asked of " + std::to_string(n) + " frames",
                  "at most the number of kept frames minus the two fixed ends");
   }
   const std::size_t width = options.max_segment == 0 ? n - 1 : std::min(options.max_segment, n - 1);
   if ((k + 1) * width < n - 1) {
-    return usage("salient: " + std::to_string(k) + " keys cannot keep every segment of " + std::to_string(n) +
+    return usage_error("salient: " + std::to_string(k) + " keys cannot keep every segment of " + std::to_string(n) +
                      " frames within " + std::to_string(width) + " frames",
                  "raise max_segment or count");
   }
@@ -244,7 +240,7 @@ Result<SalientSelection> select_salient_poses(const PoseTrajectory& trajectory, 
   const double bytes = 8.0 * static_cast<double>(n) * static_cast<double>(width + 1) +
                        12.0 * static_cast<double>(k + 2) * static_cast<double>(n);
   if (bytes > static_cast<double>(max_table_bytes)) {
-    return usage("salient: " + std::to_string(n) + " frames and " + std::to_string(k) + " keys need " +
+    return usage_error("salient: " + std::to_string(n) + " frames and " + std::to_string(k) + " keys need " +
                      std::to_string(static_cast<long long>(bytes / 1e6)) + " MB, more than " +
                      std::to_string(max_table_bytes / 1'000'000) + " MB",
                  "set max_segment=SECONDS (the longest gap between keys) or ask for fewer keys");

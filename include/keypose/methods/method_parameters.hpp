@@ -8,9 +8,13 @@
 
 #include "keypose/core/error.hpp"
 #include "keypose/core/extrema.hpp"
+#include "keypose/core/gv_keyposes.hpp"
 #include "keypose/methods/keypose_method.hpp"
 
 namespace keypose {
+
+/// A usage error (exit 2): what a user asked for cannot be done.
+[[nodiscard]] Error usage_error(std::string message, std::string hint = {});
 
 /// Refuses parameters outside `known`, naming the method and what it takes.
 [[nodiscard]] Status check_parameters(const std::string& method, const MethodParameters& parameters,
@@ -27,6 +31,12 @@ namespace keypose {
 /// "true"/"1"/"yes" or "false"/"0"/"no" (default when absent).
 [[nodiscard]] Result<bool> flag_parameter(const std::string& method, const MethodParameters& parameters,
                                           const std::string& key, bool fallback);
+
+/// mode, smooth, prominence and literal, as the extrema methods (gv, kinesphere) take them;
+/// absent ones take `defaults`' values (a literal method keeps only the mode). literal=true
+/// with smooth or prominence is a usage error; `signal` names the curve in its hint ("GV").
+[[nodiscard]] Result<GvKeyposeSettings> extrema_parameters(const std::string& method, const MethodParameters& parameters,
+                                                           const GvKeyposeSettings& defaults, const std::string& signal);
 
 /// The value of `key` as a whole number (nullopt when absent); refuses anything else and
 /// values below `minimum`.

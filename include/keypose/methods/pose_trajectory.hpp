@@ -31,8 +31,12 @@ struct PoseTrajectory {
   }
 };
 
-/// The poses of frames [analysis.first_frame, analysis.frame_count). Fails (bad usage) when
-/// the analysis kept no body points; `method` names the caller in that message.
+/// Fails (bad usage) unless the analysis kept the body points of every frame
+/// (AnalysisOptions::keep_body_points); `method` names the caller in the message.
+[[nodiscard]] Status require_body_points(const MotionAnalysis& analysis, const std::string& method);
+
+/// The poses of frames [analysis.first_frame, analysis.frame_count). Fails as
+/// require_body_points does.
 [[nodiscard]] Result<PoseTrajectory> pose_trajectory(const MotionAnalysis& analysis, const std::string& method);
 
 /// Sum of squared coordinate differences, ||a - b||^2 (length^2, summed over the 3J coordinates).
