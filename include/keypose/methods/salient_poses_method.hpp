@@ -48,7 +48,7 @@ class InterpolationErrors {
 
   /// The squared segment error max_{a<i<b} e(a, b, i)^2 (0 when b = a + 1) of every segment
   /// ending at b and at most max_segment() long: out[b - 1 - a] for a = b - 1 down to
-  /// b - out.size(). A segment whose error exceeds `cap` may be cut short and reported as
+  /// b - out.size(). A segment whose error exceeds `cap` is cut short and reported as
   /// +infinity; every other value is exact and the same whatever the cap.
   /// Precondition: out.size() <= min(b, max_segment()).
   void segment_errors_ending_at(std::size_t b, std::span<double> out, double cap) const;
@@ -69,8 +69,9 @@ struct SalientOptions {
   /// (O(n W^2)) and memory (O(n W)) and makes the result optimal among selections that obey it.
   std::size_t max_segment = 0;
   /// Skip the rest of a segment once one of its poses is known to be farther from the chord
-  /// than a feasible selection's error (greedy splitting, uniform placement). Exact: such a
-  /// segment is in no optimal selection. false only for tests that check exactly that.
+  /// than the error of a feasible selection (greedy splitting, even spacing, the optimum with
+  /// short segments). Exact: such a segment is in no optimal selection. false only for tests
+  /// that check exactly that.
   bool prune = true;
 };
 
