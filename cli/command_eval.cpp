@@ -59,9 +59,6 @@ struct EvalCommand {
       if (ext != ".png" && ext != ".svg") {
         return fail(make_error(ErrorKind::bad_usage, {}, "--chart " + chart + ": expected a .png or .svg file"));
       }
-      if (!eval_chart_available()) {
-        return fail(write_eval_chart(setup, {}, chart).error());
-      }
     }
 
     Result<DatasetManifest> dataset = read_dataset_manifest(manifest);

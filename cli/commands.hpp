@@ -15,9 +15,7 @@ void add_curve_command(CLI::App& app, CommandRunner& selected);
 void add_info_command(CLI::App& app, CommandRunner& selected);
 void add_label_command(CLI::App& app, CommandRunner& selected);
 void add_eval_command(CLI::App& app, CommandRunner& selected);
-#if KEYPOSE_HAVE_RENDER
 void add_plot_command(CLI::App& app, CommandRunner& selected);
 void add_sheet_command(CLI::App& app, CommandRunner& selected);
-#endif
 
 }  // namespace keypose::cli

@@ -1,19 +1,10 @@
 #include "eval_chart.hpp"
 
-#ifndef KEYPOSE_HAVE_F_MEASURE_CHART
-#define KEYPOSE_HAVE_F_MEASURE_CHART 0
-#endif
-
-#if KEYPOSE_HAVE_F_MEASURE_CHART
 #include "keypose/render/f_measure_chart.hpp"
-#endif
 
 namespace keypose::cli {
 
-bool eval_chart_available() { return KEYPOSE_HAVE_F_MEASURE_CHART != 0; }
-
 Status write_eval_chart(const EvalSetup& setup, const DatasetEvaluation& result, const std::string& path) {
-#if KEYPOSE_HAVE_F_MEASURE_CHART
   const CategorySummary& sum = result.summary;
   FMeasureChart chart;
   chart.title = "F-measure per motion category (" + setup.manifest + ")";
@@ -33,12 +24,6 @@ Status write_eval_chart(const EvalSetup& setup, const DatasetEvaluation& result,
   chart.groups.push_back("mean of categories");
   chart.values.push_back(sum.mean_of_category_means);
   return render_f_measure_chart(chart, path);
-#else
-  (void)setup;
-  (void)result;
-  return make_error(ErrorKind::bad_usage, {}, "--chart " + path + ": this build has no chart renderer",
-                    "build with the render layer (include/keypose/render/f_measure_chart.hpp), or plot the JSON/CSV output");
-#endif
 }
 
 }  // namespace keypose::cli

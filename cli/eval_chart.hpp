@@ -10,10 +10,7 @@ namespace keypose::cli {
 
 /// Draws F per category (groups, then "mean of categories") and setting (series) to `path`
 /// (.png or .svg). Separators mark the change from periodic to non-periodic categories and
-/// the overall mean. A bad-usage error when this build has no chart renderer.
-/// False when this build has no chart renderer (checked before any work is done).
-[[nodiscard]] bool eval_chart_available();
-
+/// the overall mean.
 [[nodiscard]] Status write_eval_chart(const EvalSetup& setup, const DatasetEvaluation& result, const std::string& path);
 
 }  // namespace keypose::cli

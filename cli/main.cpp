@@ -34,10 +34,8 @@ int main(int argc, char** argv) {
   keypose::cli::add_info_command(app, selected);
   keypose::cli::add_label_command(app, selected);
   keypose::cli::add_eval_command(app, selected);
-#if KEYPOSE_HAVE_RENDER
   keypose::cli::add_plot_command(app, selected);
   keypose::cli::add_sheet_command(app, selected);
-#endif
 
   try {
     app.parse(argc, argv);

@@ -77,21 +77,20 @@ add_library(keypose::evaluation ALIAS keypose_evaluation)
 target_link_libraries(keypose_evaluation PUBLIC keypose_methods keypose_readers
                                          PRIVATE keypose_warnings nlohmann_json::nlohmann_json)
 
-if(KEYPOSE_BUILD_RENDER)
-  # Pictures with cairo (PNG and SVG). Takes plain data, so it needs only the core
-  # (and io for atomic writes).
-  add_library(keypose_render
-    render/axis_ticks.cpp
-    render/camera.cpp
-    render/canvas.cpp
-    render/contact_sheet.cpp
-    render/curve_plot.cpp
-    render/f_measure_chart.cpp
-    render/image_format.cpp
-    render/markers.cpp
-    render/stick_figure.cpp
-    render/text.cpp
-  )
-  add_library(keypose::render ALIAS keypose_render)
-  target_link_libraries(keypose_render PUBLIC keypose_core PRIVATE keypose_io keypose_warnings PkgConfig::CAIRO fmt::fmt)
-endif()
+# Pictures with cairo (PNG and SVG). Takes plain data, so it needs only the core
+# (and io for atomic writes).
+add_library(keypose_render
+  render/axis_ticks.cpp
+  render/camera.cpp
+  render/canvas.cpp
+  render/contact_sheet.cpp
+  render/curve_plot.cpp
+  render/f_measure_chart.cpp
+  render/image_format.cpp
+  render/markers.cpp
+  render/stick_figure.cpp
+  render/text.cpp
+)
+add_library(keypose::render ALIAS keypose_render)
+target_link_libraries(keypose_render PUBLIC keypose_core PRIVATE keypose_io keypose_warnings PkgConfig::CAIRO fmt::fmt)
+

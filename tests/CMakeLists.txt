@@ -69,24 +69,23 @@ keypose_add_test_program(cli_tests
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests keypose)
 
-if(KEYPOSE_BUILD_RENDER)
-  find_package(pugixml REQUIRED)
-  keypose_add_test_program(render_tests
-    render/axis_ticks_test.cpp
-    render/camera_test.cpp
-    render/contact_sheet_test.cpp
-    render/curve_plot_test.cpp
-    render/f_measure_chart_test.cpp
-    render/stick_figure_test.cpp
-    render/lsan_suppressions.cpp
-  )
-  target_link_libraries(render_tests PRIVATE keypose_render PkgConfig::CAIRO pugixml::pugixml)
+find_package(pugixml REQUIRED)
+keypose_add_test_program(render_tests
+  render/axis_ticks_test.cpp
+  render/camera_test.cpp
+  render/contact_sheet_test.cpp
+  render/curve_plot_test.cpp
+  render/f_measure_chart_test.cpp
+  render/stick_figure_test.cpp
+  render/lsan_suppressions.cpp
+)
+target_link_libraries(render_tests PRIVATE keypose_render PkgConfig::CAIRO pugixml::pugixml)
 
-  keypose_add_test_program(render_cli_tests
-    cli/render_cli_test.cpp
-    render/lsan_suppressions.cpp
-  )
-  target_link_libraries(render_cli_tests PRIVATE keypose_render PkgConfig::CAIRO pugixml::pugixml
-                                                 nlohmann_json::nlohmann_json)
-  add_dependencies(render_cli_tests keypose)
-endif()
+keypose_add_test_program(render_cli_tests
+  cli/render_cli_test.cpp
+  render/lsan_suppressions.cpp
+)
+target_link_libraries(render_cli_tests PRIVATE keypose_render PkgConfig::CAIRO pugixml::pugixml
+                                               nlohmann_json::nlohmann_json)
+add_dependencies(render_cli_tests keypose)
+

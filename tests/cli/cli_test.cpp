@@ -278,12 +278,11 @@ TEST_F(Cli, EvalAndLabelUsageErrors) {
   EXPECT_EQ(run("eval m.json --interval median").exit_code, 2);
   EXPECT_EQ(run("eval m.json -o out.xyz").exit_code, 2);
   EXPECT_EQ(run("eval m.json --chart out.pdf").exit_code, 2);
-  // A build without the renderer refuses --chart before any work; one with it gets as far as
-  // m.json's missing motion file.
+  // A good --chart name gets as far as m.json's missing motion file, and writes no chart.
   CliRun chart = run("eval m.json --chart out.png");
-  const bool refused = chart.exit_code == 2 && chart.err.find("no chart renderer") != std::string::npos;
-  const bool reached_the_data = chart.exit_code == 1 && chart.err.find("file not found") != std::string::npos;
-  EXPECT_TRUE(refused || reached_the_data) << chart.exit_code << " " << chart.err;
+  EXPECT_EQ(chart.exit_code, 1) << chart.err;
+  EXPECT_NE(chart.err.find("file not found"), std::string::npos) << chart.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out.png"));
   CliRun l = run("label violin '" + sample + "'");
   EXPECT_EQ(l.exit_code, 2);
   EXPECT_NE(l.err.find("known rules: walk, run, charleston, soccer-kick, baseball-pitch"), std::string::npos) << l.err;
