@@ -13,6 +13,7 @@ add_library(keypose_cli_support STATIC
   eval_chart.cpp
   eval_report.cpp
   figure_poses.cpp
+  ground_truth_check.cpp
   picture_text.cpp
 )
 target_link_libraries(keypose_cli_support PUBLIC keypose_evaluation keypose_io keypose_methods keypose_readers

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "ground_truth_check.hpp"
 #include "extraction_options.hpp"
 #include "input_options.hpp"
 #include "keypose/evaluation/ground_truth.hpp"
@@ -23,29 +24,6 @@ namespace {
 /// GV^(1/6): a length (the geometric mean of the standard deviations along the body's
 /// principal axes), so the axis reads in the file's length unit. Same extrema as GV.
 double sixth_root(double gv) { return std::cbrt(std::sqrt(std::max(gv, 0.0))); }
-
-/// Checks the ground truth against the motion; fails on frames the motion does not have.
-Status check_truth(const GroundTruth& truth, const MotionAnalysis& analysis, Warnings& warnings) {
-  const SourceLocation where{truth.file, 0, 0};
-  for (const GroundTruthKeypose& k : truth.keyposes) {
-    if (k.frame >= analysis.frame_count) {
-      return make_error(ErrorKind::bad_input, where,
-                        fmt::format("ground-truth frame {} is past the motion's last frame {}", k.frame,
-                                    analysis.frame_count - 1),
-                        "is this the ground truth of " + analysis.header.file + "?");
-    }
-  }
-  const std::string truth_name = std::filesystem::path(truth.motion_file).filename().string();
-  if (truth_name != std::filesystem::path(analysis.header.file).filename().string()) {
-    warnings.push_back({where, "this ground truth is for " + truth_name + ", the motion is " + analysis.header.file});
-  }
-  if (std::abs(truth.fps - analysis.header.fps()) > 1e-6 * truth.fps) {
-    warnings.push_back({where, fmt::format("the ground truth is labelled at {:g} fps but the motion is read at {:g} fps; "
-                                           "pass --fps {:g}",
-                                           truth.fps, analysis.header.fps(), truth.fps)});
-  }
-  return {};
-}
 
 std::string skipped_label(const MotionAnalysis& a) {
   const std::string frames = a.first_frame == 1 ? "frame 0" : fmt::format("frames 0\u2013{}", a.first_frame - 1);

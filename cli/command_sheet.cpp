@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "extraction_options.hpp"
 #include "figure_poses.hpp"
+#include "ground_truth_check.hpp"
 #include "input_options.hpp"
 #include "keypose/render/contact_sheet.hpp"
 #include "keypose/render/image_format.hpp"
@@ -40,6 +41,7 @@ struct SheetCommand {
   std::string output;
   std::size_t columns = 0;
   std::string camera = "auto";
+  std::string truth_file;
   InputOptions input;
   ExtractionOptions extraction;
 
@@ -51,8 +53,27 @@ struct SheetCommand {
     if (!analysis) return fail(analysis.error());
     const MotionAnalysis& a = *analysis;
     print_warnings(a.warnings);
-    Result<std::vector<Keypose>> keyposes = (*method)->extract(a, {});
-    if (!keyposes) return fail(keyposes.error());
+    // The figures: what the method extracts, or with --truth the ground-truth keyposes and
+    // their labels (to check a labelling rule by eye).
+    Result<std::vector<Keypose>> keyposes = std::vector<Keypose>{};
+    std::vector<std::string> labels;
+    std::string what;
+    if (truth_file.empty()) {
+      keyposes = (*method)->extract(a, {});
+      if (!keyposes) return fail(keyposes.error());
+      what = picture_subtitle(**method, a);
+    } else {
+      Result<GroundTruth> truth = read_ground_truth(truth_file);
+      if (!truth) return fail(truth.error());
+      Warnings warnings;
+      if (Status st = check_truth(*truth, a, warnings); !st) return fail(st.error());
+      print_warnings(warnings);
+      for (const GroundTruthKeypose& k : truth->keyposes) {
+        keyposes->push_back({k.frame, a.time(k.frame), KeyposeKind::key, a.gv[k.frame]});
+        labels.push_back(k.label);
+      }
+      what = "ground truth " + truth_file + " (" + truth->criterion + ")";
+    }
 
     const std::size_t stride = 3 * a.point_count();
     const std::span<const double> kept = std::span<const double>(a.body_points).subspan(a.first_frame * stride);
@@ -69,14 +90,14 @@ struct SheetCommand {
 
     ContactSheet sheet;
     sheet.title = "Keyposes of " + picture_title(a);
-    sheet.subtitle = fmt::format("{}  \u00b7  {}  \u00b7  {} keyposes", picture_subtitle(**method, a), cam->description(),
-                                 keyposes->size());
+    sheet.subtitle = fmt::format("{}  \u00b7  {}  \u00b7  {} keyposes", what, cam->description(), keyposes->size());
     sheet.camera = *cam;
     sheet.ground_height = ground_height(a, cam->up);
     sheet.columns = columns;
     for (std::size_t i = 0; i < keyposes->size(); ++i) {
       const Keypose& k = (*keyposes)[i];
-      sheet.figures.push_back({(*poses)[i], fmt::format("frame {}  \u00b7  {:.2f} s", k.frame, k.time), k.kind});
+      sheet.figures.push_back({(*poses)[i], fmt::format("frame {}  \u00b7  {:.2f} s", k.frame, k.time), k.kind,
+                               labels.empty() ? std::string() : labels[i]});
     }
     if (Status st = render_contact_sheet(sheet, output); !st) return fail(st.error());
     if (stdout_is_terminal()) std::printf("written: %s (%zu keyposes)\n", output.c_str(), keyposes->size());
@@ -97,6 +118,9 @@ void add_sheet_command(CLI::App& app, CommandRunner& selected) {
                   "front, side (from the right), or auto: side when the body moves more forward-back than sideways")
       ->check(CLI::IsMember({"front", "side", "auto"}))
       ->capture_default_str();
+  sub->add_option("--truth", command->truth_file,
+                  "Draw the ground-truth keyposes of this file (data/groundtruth/*.json) with their labels, "
+                  "instead of extracting");
   command->input.add_to(*sub);
   command->extraction.add_to(*sub);
   sub->callback([command, &selected] { selected = [command] { return command->run(); }; });

@@ -1,4 +1,5 @@
-// The Charleston rule of labelling_rules.hpp: foot-up events, named by the foot's position.
+// The Charleston rule of labelling_rules.hpp: the four poses of the paper's Table 2 — foot
+// forward (crossed included), foot backward, kick and foot up — from each ankle's path.
 #include <algorithm>
 #include <cmath>
 
@@ -7,30 +8,88 @@
 
 namespace keypose {
 
+namespace {
+
+/// Events of one foot closer than this are one pose: the reach names it.
+constexpr double same_pose_seconds = 0.15;
+
+struct FootEvent {
+  std::size_t frame = 0;
+  std::string kind;
+  bool reach = false;  ///< A forward or backward extreme (else a height peak).
+  double extent = 0;   ///< How far the ankle is ahead of or behind the pelvis, for reaches.
+};
+
+/// The ankle height below which a foot counts as on the floor: its 5th percentile.
+double floor_height(const std::vector<Vec3>& p, std::size_t from) {
+  std::vector<double> h;
+  for (std::size_t f = from; f < p.size(); ++f) h.push_back(p[f].y);
+  if (h.empty()) return 0;
+  const auto k = static_cast<std::ptrdiff_t>(h.size() / 20);
+  std::nth_element(h.begin(), h.begin() + k, h.end());
+  return h[static_cast<std::size_t>(k)];
+}
+
+}  // namespace
+
 Result<std::vector<LabelledFrame>> label_charleston(const LabellingMotion& motion) {
   const double bh = motion.body_height;
-  std::vector<LabelledFrame> out;
+  const double step = 0.05 * bh;
+  const auto window = static_cast<std::size_t>(std::lround(same_pose_seconds / motion.frame_time()));
+  std::vector<FootEvent> all;
   for (bool left : {true, false}) {
     const std::size_t ankle = track_index(left ? BodyPoint::left_ankle : BodyPoint::right_ankle);
     const std::vector<Vec3> p = track_positions(motion, ankle);
-    std::vector<double> height(p.size());
-    for (std::size_t f = 0; f < p.size(); ++f) height[f] = p[f].y;
-    for (std::size_t f : prominent_maxima(height, motion.first_frame, motion.frame_count, 0.05 * bh)) {
+    const std::vector<Vec3> pelvis = track_positions(motion, track_index(Track::pelvis));
+    const double floor = floor_height(p, motion.first_frame);
+    std::vector<double> ahead(p.size()), behind(p.size()), height(p.size()), lateral(p.size());
+    for (std::size_t f = 0; f < p.size(); ++f) {
       const Vec3 forward = facing_direction(motion, f);
       const Vec3 leftward = cross(Vec3{0, 1, 0}, forward);  // up x forward = the body's left
-      const Vec3 rel = motion.at(f, ankle) - motion.at(f, track_index(Track::pelvis));
-      const double ahead = dot(rel, forward);
-      const double lateral = dot(rel, leftward) * (left ? 1.0 : -1.0);  // > 0 on the foot's own side
-      std::string kind;
-      if (ahead >= 0.05 * bh && knee_angle_degrees(motion, f, left) >= 140) kind = "kick";
-      else if (lateral < 0) kind = "crossed";
-      else if (ahead >= 0.05 * bh) kind = "foot forward";
-      else if (ahead <= -0.05 * bh) kind = "foot backward";
-      else kind = "foot up";
-      out.push_back({f, std::string(left ? "left " : "right ") + kind});
+      const Vec3 rel = p[f] - pelvis[f];
+      ahead[f] = dot(rel, forward);
+      behind[f] = -ahead[f];
+      lateral[f] = dot(rel, leftward) * (left ? 1.0 : -1.0);  // > 0 on the foot's own side
+      height[f] = p[f].y - floor;
+    }
+    std::vector<FootEvent> events;
+    for (std::size_t f : prominent_maxima(ahead, motion.first_frame, motion.frame_count, step)) {
+      if (ahead[f] < step) continue;
+      std::string kind = "foot forward";
+      if (height[f] >= 2 * step && knee_angle_degrees(motion, f, left) >= 140) kind = "kick";
+      else if (lateral[f] < 0) kind = "foot forward (crossed)";
+      events.push_back({f, kind, true});
+    }
+    for (std::size_t f : prominent_maxima(behind, motion.first_frame, motion.frame_count, step)) {
+      if (behind[f] < step) continue;
+      events.push_back({f, lateral[f] < 0 ? "foot backward (crossed)" : "foot backward", true});
+    }
+    for (std::size_t f : prominent_maxima(height, motion.first_frame, motion.frame_count, step)) {
+      const bool named_by_a_reach = std::any_of(events.begin(), events.end(), [&](const FootEvent& e) {
+        return e.reach && (e.frame > f ? e.frame - f : f - e.frame) <= window;
+      });
+      if (!named_by_a_reach) events.push_back({f, "foot up", false});
+    }
+    for (FootEvent& e : events) {
+      e.kind = std::string(left ? "left " : "right ") + e.kind;
+      e.extent = e.reach ? std::abs(ahead[e.frame]) : 0;
+      all.push_back(std::move(e));
     }
   }
-  std::sort(out.begin(), out.end(), [](const LabelledFrame& a, const LabelledFrame& b) { return a.frame < b.frame; });
+  // One pose often has both feet at an extreme (one forward, the other back): events of the
+  // two feet closer than the window are one keypose, at and named by the farthest reach.
+  std::sort(all.begin(), all.end(), [](const FootEvent& a, const FootEvent& b) { return a.frame < b.frame; });
+  std::vector<LabelledFrame> out;
+  for (std::size_t i = 0; i < all.size();) {
+    std::size_t j = i + 1;
+    while (j < all.size() && all[j].frame - all[j - 1].frame <= window) ++j;
+    std::size_t best = i;
+    for (std::size_t k = i; k < j; ++k) {
+      if (all[k].extent > all[best].extent) best = k;
+    }
+    out.push_back({all[best].frame, all[best].kind});
+    i = j;
+  }
   return out;
 }
 

@@ -26,12 +26,14 @@ const std::vector<LabellingRule>& labelling_rules() {
        label_heel_strikes},
       {"charleston", "charleston", true,
        "foot-up pose, foot-forward pose (including crossed), foot-backward pose and kick (Table 2)",
-       "foot-up events: local maxima of each ankle's height (positions smoothed by a Gaussian of sigma 0.02 s) "
-       "with a topographic prominence of at least 0.05 body heights; each is named by the foot's position at that "
-       "frame: 'kick' when the knee is straighter than 140 degrees and the ankle is at least 0.05 bh ahead of the "
-       "pelvis along the facing direction ((left hip - right hip) x up), 'foot forward' when ahead by 0.05 bh, "
-       "'foot backward' when behind by 0.05 bh, 'crossed' when the ankle is across the pelvis's midline, else "
-       "'foot up'",
+       "the four poses of Table 2 from each ankle's path (positions smoothed by a Gaussian of sigma 0.02 s), "
+       "with a topographic prominence of at least 0.05 body heights (bh) each: foot forward = a local maximum of the "
+       "ankle's distance ahead of the pelvis along the facing direction ((left hip - right hip) x up) at least "
+       "0.05 bh ahead ('crossed' when the ankle is across the pelvis's midline, 'kick' when the ankle is at least "
+       "0.1 bh above its floor level (its 5th percentile height) with the knee straighter than 140 degrees); foot "
+       "backward = a local maximum of the distance behind, at least 0.05 bh behind; foot up = a local maximum of the "
+       "ankle's height that is not within 0.15 s of a reach of the same foot (the reach names that pose). Events of "
+       "the two feet within 0.15 s of each other are one pose, at and named by the farthest reach",
        label_charleston},
       {"soccer-kick", "soccer kick", false, "upright posture, steps for kick, kick and follow-through (Table 2)",
        "kick: the frame of the highest ankle speed of the trial (the kicking foot; ball contact is near the "

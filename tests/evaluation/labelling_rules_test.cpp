@@ -62,13 +62,22 @@ TEST(LabellingRules, TwoPitchesGiveTenKeyposesInOrder) {
   for (std::size_t i = 1; i < l.size(); ++i) EXPECT_LT(l[i - 1].frame, l[i].frame);
 }
 
-TEST(LabellingRules, CharlestonFootUps) {
+TEST(LabellingRules, CharlestonLabelsEveryPoseOfTableTwo) {
   KEYPOSE_REQUIRE_SHARED(file, "asf-amc/93_04.amc");
   const std::vector<LabelledFrame> l = label("charleston", file, 60.0);
-  ASSERT_EQ(l.size(), 10u);
-  int left = 0;
-  for (const LabelledFrame& f : l) left += f.label.rfind("left", 0) == 0 ? 1 : 0;
-  EXPECT_EQ(left, 4);
+  ASSERT_EQ(l.size(), 23u);
+  int forward = 0, backward = 0, up = 0;
+  for (const LabelledFrame& f : l) {
+    forward += f.label.find("forward") != std::string::npos ? 1 : 0;
+    backward += f.label.find("backward") != std::string::npos ? 1 : 0;
+    up += f.label.find("foot up") != std::string::npos ? 1 : 0;
+  }
+  EXPECT_EQ(forward + backward + up, 23);  // every label is one of the poses
+  EXPECT_GE(forward, 5);
+  EXPECT_GE(backward, 5);
+  EXPECT_GE(up, 5);
+  // No two labels closer than the 0.15 s (9 frames) that makes one pose.
+  for (std::size_t i = 1; i < l.size(); ++i) EXPECT_GT(l[i].frame - l[i - 1].frame, 9u) << l[i].frame;
 }
 
 TEST(LabellingRules, UnknownRule) { EXPECT_EQ(find_labelling_rule("violin"), nullptr); }

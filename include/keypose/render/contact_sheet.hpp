@@ -17,6 +17,7 @@ struct SheetFigure {
   StickFigurePose pose;
   std::string caption;  ///< First line under the figure, e.g. "frame 62 · 0.517 s".
   KeyposeKind kind = KeyposeKind::maximum;  ///< Second line: a marker and "maximum", "minimum" or "keypose".
+  std::string label;  ///< When set, the second line's text instead of the kind's name (ground-truth labels).
 };
 
 struct ContactSheet {
