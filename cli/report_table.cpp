@@ -26,7 +26,15 @@ std::string describe_gv(const GvKeyposeSettings& s) {
 
 std::string describe(const KeyposeMethod& method) {
   if (const auto* gv = dynamic_cast<const GvMethod*>(&method)) return describe_gv(gv->gv_settings());
-  return method.label() + " " + method.settings().dump();
+  // Other methods: their label and parameters, "Uniform (count 30, count_source parameter)".
+  std::string parameters;
+  const nlohmann::ordered_json settings = method.settings();
+  for (auto it = settings.begin(); it != settings.end(); ++it) {
+    if (it.key() == "method") continue;
+    const std::string value = it.value().is_string() ? it.value().get<std::string>() : it.value().dump();
+    parameters += (parameters.empty() ? "" : ", ") + it.key() + " " + value;
+  }
+  return parameters.empty() ? method.label() : method.label() + " (" + parameters + ")";
 }
 
 std::string motion_summary(const MotionAnalysis& a) {
