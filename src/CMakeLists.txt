@@ -44,9 +44,13 @@ add_library(keypose_methods
   methods/convex_hull.cpp
   methods/curve_simplification_method.cpp
   methods/gv_method.cpp
+  methods/gv_stops_method.cpp
   methods/kinesphere_method.cpp
   methods/method_parameters.cpp
   methods/method_registry.cpp
+  methods/motion_stops.cpp
+  methods/noise_level.cpp
+  methods/pose_speed.cpp
   methods/pose_trajectory.cpp
   methods/salient_poses_method.cpp
   methods/sequential_clustering_method.cpp

@@ -2,6 +2,7 @@
 
 #include "keypose/methods/curve_simplification_method.hpp"
 #include "keypose/methods/gv_method.hpp"
+#include "keypose/methods/gv_stops_method.hpp"
 #include "keypose/methods/keypose_method.hpp"
 #include "keypose/methods/kinesphere_method.hpp"
 #include "keypose/methods/salient_poses_method.hpp"
@@ -18,6 +19,7 @@ using Factory = std::function<Result<std::unique_ptr<KeyposeMethod>>(const Metho
 const std::vector<std::pair<std::string, Factory>>& registry() {
   static const std::vector<std::pair<std::string, Factory>> methods = {
       {"gv", GvMethod::create},
+      {"gv-stops", GvStopsMethod::create},
       {"kinesphere", KinesphereMethod::create},
       {"simplify", CurveSimplificationMethod::create},
       {"cluster", SequentialClusteringMethod::create},

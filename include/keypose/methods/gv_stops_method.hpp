@@ -1,0 +1,56 @@
+// GV maxima plus the moments the body stops: an extractor for motions whose keyposes are not all
+// extremes of body spread (a kick's upright stance, the steps before it; a pitch's leg lift).
+//
+// Keyposes are the union of two kinds of events, merged where they coincide:
+// - the paper's best pattern, the maxima of the GV curve with the project's denoising
+//   (gv_keyposes.hpp: Gaussian sigma on ln GV, minimum prominence in ln GV), except those
+//   inside a hold, where the pose does not change;
+// - the stops of motion_stops.hpp: holds' first and last frames and significant dips of the
+//   pose speed, from the same Gaussian sigma.
+// Events closer than the smoothing's resolution (its FWHM, 2 sqrt(2 ln 2) sigma) are one
+// keypose: the most prominent GV maximum among them if there is one (the paper's keypose,
+// kind max), otherwise the slowest stop (kind key). docs/methods.md gives the reasoning behind
+// every constant. Nothing in it depends on the motion's category or on a keypose count.
+#pragma once
+
+#include <memory>
+
+#include "keypose/core/gv_keyposes.hpp"
+#include "keypose/methods/keypose_method.hpp"
+#include "keypose/methods/motion_stops.hpp"
+
+namespace keypose {
+
+struct GvStopsSettings {
+  double smoothing_sigma_seconds = 0.05;      ///< Gaussian on ln GV and on the body points (> 0).
+  double min_prominence = 0.02;               ///< GV maxima: minimum prominence in ln GV.
+  double still_body_sizes_per_second = 0.25;  ///< Holds: pose speed below this.
+  double dip_noise_factor = 3;                ///< Dips: prominence in ln speed above this x noise.
+
+  [[nodiscard]] GvKeyposeSettings gv() const {
+    return {ExtremaSelection::maxima, smoothing_sigma_seconds, min_prominence};
+  }
+  [[nodiscard]] StopSettings stops() const {
+    return {smoothing_sigma_seconds, still_body_sizes_per_second, dip_noise_factor};
+  }
+};
+
+class GvStopsMethod final : public KeyposeMethod {
+ public:
+  explicit GvStopsMethod(GvStopsSettings settings) : settings_(settings) {}
+  /// Parameters: smooth=SECONDS (> 0), prominence=LN_GV, still=BODY_SIZES_PER_S, dip=NOISE_SDS.
+  [[nodiscard]] static Result<std::unique_ptr<KeyposeMethod>> create(const MethodParameters& parameters);
+
+  [[nodiscard]] std::string name() const override { return "gv-stops"; }
+  [[nodiscard]] std::string label() const override { return "GV max + stops"; }
+  [[nodiscard]] nlohmann::ordered_json settings() const override;
+  [[nodiscard]] bool needs_body_points() const override { return true; }
+  /// Fails (bad usage) without the body points.
+  [[nodiscard]] Result<std::vector<Keypose>> extract(const MotionAnalysis& analysis,
+                                                     const MethodRequest& request) const override;
+
+ private:
+  GvStopsSettings settings_;
+};
+
+}  // namespace keypose
