@@ -36,8 +36,12 @@ keypose_add_test_program(method_tests
   methods/body_axes_test.cpp
   methods/convex_hull_test.cpp
   methods/curve_simplification_method_test.cpp
+  methods/gv_stops_method_test.cpp
   methods/kinesphere_method_test.cpp
   methods/method_registry_test.cpp
+  methods/motion_stops_test.cpp
+  methods/noise_level_test.cpp
+  methods/pose_speed_test.cpp
   methods/pose_trajectory_test.cpp
   methods/salient_poses_method_test.cpp
   methods/sample_methods_test.cpp

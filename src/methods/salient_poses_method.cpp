@@ -266,12 +266,38 @@ Result<SalientSelection> select_salient_poses(const PoseTrajectory& trajectory, 
   return out;
 }
 
+Result<SalientSelection> fewest_salient_poses(const PoseTrajectory& trajectory, double max_error,
+                                              const SalientOptions& options) {
+  // The optimum does not always shrink when a key is added (the chords move), so every k is
+  // tried in turn, from the fewest that max_segment allows, up to the first that meets the bound.
+  const std::size_t n = trajectory.pose_count;
+  std::size_t k = 1;
+  if (n >= 2 && options.max_segment > 0) {
+    const std::size_t width = std::min(options.max_segment, n - 1);
+    k = std::max<std::size_t>(1, (n - 1 + width - 1) / width - 1);  // (k + 1) width >= n - 1
+  }
+  Result<SalientSelection> last = select_salient_poses(trajectory, k, options);
+  while (last && last->max_error > max_error && k + 2 < n) {
+    Result<SalientSelection> next = select_salient_poses(trajectory, ++k, options);
+    if (!next) return next;
+    last = std::move(next);
+  }
+  return last;
+}
+
 Result<std::unique_ptr<KeyposeMethod>> SalientPosesMethod::create(const MethodParameters& p) {
   const std::string name = "salient";
-  if (Status st = check_parameters(name, p, {"count", "max_segment", "ends"}); !st) return std::move(st).error();
+  if (Status st = check_parameters(name, p, {"count", "error", "max_segment", "ends"}); !st) return std::move(st).error();
   SalientPosesSettings s;
   Result<std::optional<std::size_t>> count = count_parameter(name, p, "count", 1);
   if (!count) return std::move(count).error();
+  if (p.contains("error")) {
+    if (*count) return usage_error("salient: count and error both given", "give one: a fixed count, or the error bound that decides it");
+    Result<double> error = number_parameter(name, p, "error", 0, 0);
+    if (!error) return std::move(error).error();
+    if (*error <= 0) return usage_error("salient: error must be > 0", "a fraction of the pose spread, e.g. error=0.5");
+    s.error_fraction = *error;
+  }
   Result<double> max_segment = number_parameter(name, p, "max_segment", s.max_segment_seconds, 0);
   if (!max_segment) return std::move(max_segment).error();
   Result<bool> ends = flag_parameter(name, p, "ends", s.report_ends);
@@ -283,14 +309,20 @@ Result<std::unique_ptr<KeyposeMethod>> SalientPosesMethod::create(const MethodPa
 }
 
 std::string SalientPosesMethod::label() const {
-  return settings_.count ? "Salient poses " + std::to_string(*settings_.count) : std::string("Salient poses");
+  if (settings_.count) return "Salient poses " + std::to_string(*settings_.count);
+  if (settings_.error_fraction) return "Salient poses (error " + short_number(*settings_.error_fraction) + ")";
+  return "Salient poses (count-informed)";
 }
 
 nlohmann::ordered_json SalientPosesMethod::settings() const {
   nlohmann::ordered_json j;
   j["method"] = "salient";
   j["count"] = settings_.count ? nlohmann::ordered_json(*settings_.count) : nlohmann::ordered_json(nullptr);
-  j["count_source"] = settings_.count ? "parameter" : "request (eval: number of ground-truth keyposes)";
+  j["count_source"] = settings_.count            ? "parameter"
+                      : settings_.error_fraction ? "error bound"
+                                                 : "request (eval: number of ground-truth keyposes)";
+  j["error_fraction_of_pose_spread"] =
+      settings_.error_fraction ? nlohmann::ordered_json(*settings_.error_fraction) : nlohmann::ordered_json(nullptr);
   j["max_segment_s"] = settings_.max_segment_seconds;
   j["report_ends"] = settings_.report_ends;
   j["objective"] = "min over count interior keys (ends fixed) of the max RMS point distance from time-linear interpolation";
@@ -300,8 +332,12 @@ nlohmann::ordered_json SalientPosesMethod::settings() const {
 
 Result<std::vector<Keypose>> SalientPosesMethod::extract(const MotionAnalysis& analysis,
                                                          const MethodRequest& request) const {
-  Result<std::size_t> k = requested_count("salient", settings_.count, request);
-  if (!k) return std::move(k).error();
+  std::optional<std::size_t> k;
+  if (!settings_.error_fraction) {
+    Result<std::size_t> requested = requested_count("salient", settings_.count, request);
+    if (!requested) return std::move(requested).error();
+    k = *requested;
+  }
   Result<PoseTrajectory> trajectory = pose_trajectory(analysis, "salient");
   if (!trajectory) return std::move(trajectory).error();
   SalientOptions options;
@@ -309,7 +345,9 @@ Result<std::vector<Keypose>> SalientPosesMethod::extract(const MotionAnalysis& a
     options.max_segment = std::max<std::size_t>(
         1, static_cast<std::size_t>(std::floor(settings_.max_segment_seconds / analysis.header.frame_time)));
   }
-  Result<SalientSelection> selection = select_salient_poses(*trajectory, *k, options);
+  Result<SalientSelection> selection =
+      k ? select_salient_poses(*trajectory, *k, options)
+        : fewest_salient_poses(*trajectory, *settings_.error_fraction * pose_spread(*trajectory), options);
   if (!selection) return std::move(selection).error();
   std::vector<Keypose> out;
   const std::size_t first = trajectory->first_frame;

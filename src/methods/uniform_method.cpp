@@ -20,7 +20,7 @@ Result<std::unique_ptr<KeyposeMethod>> UniformMethod::create(const MethodParamet
 }
 
 std::string UniformMethod::label() const {
-  return count_ ? "Uniform " + std::to_string(*count_) : std::string("Uniform");
+  return count_ ? "Uniform " + std::to_string(*count_) : std::string("Uniform (count-informed)");
 }
 
 nlohmann::ordered_json UniformMethod::settings() const {

@@ -34,7 +34,7 @@ TEST(MethodRegistry, BuildsTheGvMethod) {
 
 TEST(MethodRegistry, EveryMethodIsBuiltByItsNameWithDefaults) {
   const std::vector<std::string> names = method_names();
-  for (const char* expected : {"gv", "kinesphere", "simplify", "cluster", "salient", "uniform"}) {
+  for (const char* expected : {"gv", "gv-stops", "kinesphere", "simplify", "cluster", "salient", "uniform"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
   }
   for (const std::string& name : names) {
@@ -53,7 +53,7 @@ TEST(MethodRegistry, EveryMethodIsBuiltByItsNameWithDefaults) {
   // nothing do not.
   EXPECT_FALSE((*make_method("gv"))->needs_body_points());
   EXPECT_FALSE((*make_method("uniform"))->needs_body_points());
-  for (const char* name : {"kinesphere", "simplify", "cluster", "salient"}) {
+  for (const char* name : {"gv-stops", "kinesphere", "simplify", "cluster", "salient"}) {
     EXPECT_TRUE((*make_method(name))->needs_body_points()) << name;
   }
 }

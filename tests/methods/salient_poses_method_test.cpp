@@ -180,6 +180,36 @@ TEST(SelectSalientPoses, FindsTheBreakpointsOfAPiecewiseLinearTrajectory) {
   EXPECT_LT(s->max_error, 1e-5);
 }
 
+TEST(FewestSalientPoses, TakesAsManyKeysAsTheErrorBoundNeeds) {
+  std::mt19937 rng(4);
+  std::normal_distribution<double> n(0, 10);
+  const std::vector<std::size_t> breaks = {0, 17, 40, 41, 77, 100};
+  std::vector<std::vector<double>> vertices(breaks.size(), std::vector<double>(48));
+  for (auto& v : vertices)
+    for (double& c : v) c = n(rng);
+  const PoseTrajectory t = test::raw_trajectory(test::piecewise_linear(vertices, breaks));
+  // Four corners: no three keys come near, four are exact.
+  const auto three = select_salient_poses(t, 3);
+  ASSERT_TRUE(three.ok());
+  const auto tight = fewest_salient_poses(t, 1e-3);
+  ASSERT_TRUE(tight.ok());
+  EXPECT_EQ(tight->keys, (std::vector<std::size_t>{17, 40, 41, 77}));
+  // A bound the three-key optimum just meets gives three keys; anything looser, fewer or equal.
+  const auto at_three = fewest_salient_poses(t, three->max_error);
+  ASSERT_TRUE(at_three.ok());
+  EXPECT_LE(at_three->keys.size(), 3u);
+  EXPECT_LE(at_three->max_error, three->max_error);
+  const auto loose = fewest_salient_poses(t, 1e9);
+  ASSERT_TRUE(loose.ok());
+  EXPECT_EQ(loose->keys.size(), 1u);
+  // A segment limit raises the fewest keys to what it needs.
+  SalientOptions narrow;
+  narrow.max_segment = 30;
+  const auto limited = fewest_salient_poses(t, 1e9, narrow);
+  ASSERT_TRUE(limited.ok());
+  EXPECT_EQ(limited->keys.size(), 3u);  // 4 segments of <= 30 frames cover 100
+}
+
 TEST(SelectSalientPoses, IsNeverWorseThanGreedySplitting) {
   // Curve simplification with the time chord is the greedy counterpart of the same objective.
   std::mt19937 rng(12);
@@ -241,6 +271,19 @@ TEST(SalientPosesMethod, ReportsInteriorKeysAndOptionallyTheEnds) {
   EXPECT_EQ(ends->front().frame, 1u);
   EXPECT_EQ(ends->back().frame, 90u);
   // A segment limit the answer obeys changes nothing; one it cannot obey is refused.
+  EXPECT_EQ((*m)->label(), "Salient poses (count-informed)");
+  // With an error bound the count is the method's own: the two corners, whatever was requested.
+  auto bounded = make_method("salient:error=0.001");
+  ASSERT_TRUE(bounded.ok());
+  EXPECT_EQ((*bounded)->label(), "Salient poses (error 0.001)");
+  EXPECT_EQ((*bounded)->settings()["count_source"], "error bound");
+  MethodRequest five;
+  five.keypose_count = 5;
+  const auto own = (*bounded)->extract(a, five);
+  ASSERT_TRUE(own.ok());
+  ASSERT_EQ(own->size(), 2u);
+  EXPECT_EQ((*own)[0].frame, 26u);
+  EXPECT_EQ((*own)[1].frame, 61u);
   const auto limited = (*make_method("salient:count=2,max_segment=0.4"))->extract(a, {});
   ASSERT_TRUE(limited.ok());
   EXPECT_EQ((*limited)[0].frame, 26u);
@@ -254,9 +297,14 @@ TEST(SalientPosesMethod, RefusesBadParametersAndAMissingCount) {
   EXPECT_NE(none.error().hint.find("count"), std::string::npos);
   auto unknown = make_method("salient:k=3");
   ASSERT_FALSE(unknown.ok());
-  EXPECT_NE(unknown.error().hint.find("count, max_segment, ends"), std::string::npos);
+  EXPECT_NE(unknown.error().hint.find("count, error, max_segment, ends"), std::string::npos);
   EXPECT_FALSE(make_method("salient:count=0").ok());
   EXPECT_FALSE(make_method("salient:max_segment=-1").ok());
+  EXPECT_FALSE(make_method("salient:error=0").ok());
+  EXPECT_FALSE(make_method("salient:error=x").ok());
+  auto both = make_method("salient:count=2,error=0.5");
+  ASSERT_FALSE(both.ok());
+  EXPECT_EQ(both.error().kind, ErrorKind::bad_usage);
 }
 
 }  // namespace

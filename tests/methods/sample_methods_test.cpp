@@ -63,5 +63,19 @@ TEST(SampleWalk, KinesphereHullMaximaAreTheGvMaxima) {
   }
 }
 
+TEST(SampleWalk, GvStopsAreTheGvMaximaOfAWalk) {
+  // A walk never holds still, and its pose slows down once a step, as the legs reach their
+  // widest: every stop falls within the merge window of a GV maximum, so gv-stops adds nothing.
+  const MotionAnalysis& a = sample();
+  const auto gv = (*make_method("gv"))->extract(a, {});
+  const auto stops = (*make_method("gv-stops"))->extract(a, {});
+  ASSERT_TRUE(gv.ok() && stops.ok());
+  ASSERT_EQ(stops->size(), gv->size());
+  for (std::size_t i = 0; i < gv->size(); ++i) {
+    EXPECT_EQ((*stops)[i].frame, (*gv)[i].frame) << i;
+    EXPECT_EQ((*stops)[i].kind, KeyposeKind::maximum) << i;
+  }
+}
+
 }  // namespace
 }  // namespace keypose

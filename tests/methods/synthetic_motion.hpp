@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <initializer_list>
 #include <vector>
 
 #include "keypose/core/generalized_variance.hpp"
@@ -59,6 +60,26 @@ inline Pose scaled(const Pose& pose, double factor) {
   Pose out(pose);
   for (std::size_t q = 0; q < j; ++q)
     for (std::size_t a = 0; a < 3; ++a) out[3 * q + a] = c[a] + factor * (pose[3 * q + a] - c[a]);
+  return out;
+}
+
+/// `pose` with the left arm (elbow, wrist, finger) turned by `left` radians about `axis` through
+/// the left shoulder, and the right arm by `right` about the right shoulder. With standing_body()
+/// (arms hanging, facing +z) axis z raises an arm sideways, axis x swings it forward or back.
+inline Pose with_arms_turned(const Pose& pose, double left, double right, Axis axis) {
+  Pose out(pose);
+  const auto turn = [&](std::size_t shoulder, std::initializer_list<std::size_t> arm, double radians) {
+    const Mat3 r = axis_rotation(axis, radians);
+    const Vec3 s{pose[3 * shoulder], pose[3 * shoulder + 1], pose[3 * shoulder + 2]};
+    for (std::size_t j : arm) {
+      const Vec3 p = r * (Vec3{pose[3 * j], pose[3 * j + 1], pose[3 * j + 2]} - s) + s;
+      out[3 * j] = p.x;
+      out[3 * j + 1] = p.y;
+      out[3 * j + 2] = p.z;
+    }
+  };
+  turn(2, {4, 6, 8}, left);
+  turn(3, {5, 7, 9}, right);
   return out;
 }
 

@@ -45,6 +45,7 @@ TEST(UniformMethod, TakesTheCountFromTheRequestOrItsParameter) {
   auto from_request = make_method("uniform");
   ASSERT_TRUE(from_request.ok());
   EXPECT_FALSE((*from_request)->needs_body_points());
+  EXPECT_EQ((*from_request)->label(), "Uniform (count-informed)");
   MethodRequest request;
   request.keypose_count = 4;
   const auto k = (*from_request)->extract(a, request);

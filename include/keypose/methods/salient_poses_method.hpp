@@ -88,8 +88,18 @@ struct SalientSelection {
 [[nodiscard]] Result<SalientSelection> select_salient_poses(const PoseTrajectory& trajectory, std::size_t k,
                                                             const SalientOptions& options = {});
 
+/// The fewest interior keys (k >= 1, and as many as max_segment needs) whose optimal selection
+/// keeps every pose within `max_error` (RMS point distance, length) of the interpolation; the
+/// selection for that k. When no k up to pose_count - 2 does, the selection with the most keys.
+/// Fails as select_salient_poses does (too few frames, memory).
+[[nodiscard]] Result<SalientSelection> fewest_salient_poses(const PoseTrajectory& trajectory, double max_error,
+                                                            const SalientOptions& options = {});
+
 struct SalientPosesSettings {
-  std::optional<std::size_t> count;  ///< k; nullopt = MethodRequest::keypose_count.
+  std::optional<std::size_t> count;  ///< k; nullopt = error_fraction, else MethodRequest::keypose_count.
+  /// When set (and count is not): k is the fewest keys keeping every pose within this fraction
+  /// of the pose spread (pose_trajectory.hpp) of the interpolation, fewest_salient_poses().
+  std::optional<double> error_fraction;
   double max_segment_seconds = 0;    ///< 0 = no limit.
   bool report_ends = false;          ///< Also report the two fixed end keys.
 };
@@ -97,8 +107,10 @@ struct SalientPosesSettings {
 class SalientPosesMethod final : public KeyposeMethod {
  public:
   explicit SalientPosesMethod(SalientPosesSettings settings) : settings_(settings) {}
-  /// Parameters: count=K (>= 1; default MethodRequest::keypose_count, one of the two required),
-  /// max_segment=SECONDS (default 0 = no limit), ends=true|false (default false).
+  /// Parameters: count=K (>= 1), or error=FRACTION (> 0; the fewest keys within FRACTION x pose
+  /// spread), or neither (k = MethodRequest::keypose_count, which is then required; count and
+  /// error together are a usage error); max_segment=SECONDS (default 0 = no limit),
+  /// ends=true|false (default false).
   [[nodiscard]] static Result<std::unique_ptr<KeyposeMethod>> create(const MethodParameters& parameters);
 
   [[nodiscard]] std::string name() const override { return "salient"; }
