@@ -24,3 +24,10 @@ for t in 09_01 09_02 09_03 09_11; do label run "$t"; done
 for t in 93_04 93_05; do label charleston "$t" --fps 60; done
 for t in 10_05 10_06; do label soccer-kick "$t"; done
 for t in 124_01 124_02; do label baseball-pitch "$t"; done
+# The same three walks on another rig at another rate (a third party's iClone CC_Base
+# retargeting at 60 fps, ../shared/data/cmu/bvh-iclone): a check that a method does not depend
+# on the skeleton or the frame rate. Same rule, unchanged.
+for t in 07_01 07_02 07_03; do
+  "$keypose" label walk "$cmu/../bvh-iclone/$t.bvh" --trial "$t-iclone" -o "$out/$t-iclone.json" >/dev/null
+  echo "$t-iclone: $(grep -c '"frame"' "$out/$t-iclone.json") keyposes (walk)"
+done

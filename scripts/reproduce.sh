@@ -1,22 +1,62 @@
 #!/usr/bin/env bash
 # Regenerates docs/results.md, the reproduction of the paper's evaluation, from scratch:
-# builds the tool, relabels the ground truth (scripts/label_groundtruth.sh), runs
-# `keypose eval` on the paper's trials (mean and local tolerance, default and literal GV
-# settings) and on the extra takes, and writes the page from those JSON outputs.
-# Every number on the page comes from these runs; only the paper's own numbers are typed in
-# (below, from its Table 1, Table 3 and §3.2).
+# builds the tool, relabels the ground truth (scripts/label_groundtruth.sh), runs one
+# `keypose eval` of every method (the paper's GV patterns, default and literal, the comparison
+# methods of docs/methods.md and gv-stops) on the paper's trials with the mean and with the
+# local tolerance, and on the extra takes, and writes the page from those JSON outputs.
+# Every number on the page comes from these runs: the tables are printed from the JSON, and the
+# prose (the page's paragraphs here and docs/results_discussion.md) cites numbers through
+# {{placeholders}} that fill_placeholders (below) looks up in the same JSON, so that no number
+# can go stale. Only the paper's own numbers are typed in (below, from its Table 1, Table 3 and
+# §3.2).
 #   scripts/reproduce.sh            (needs ../shared/data/cmu; jq from Debian)
 #   KEYPOSE=path/to/keypose scripts/reproduce.sh    (use that binary, skip the build)
+#   scripts/reproduce.sh --check    (relabel nothing, write nothing in the tree: rebuild the page
+#                                    in a temporary folder and fail when it differs from docs/results.md)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+check=false
+if [ "${1:-}" = "--check" ]; then check=true; shift; fi
+if [ $# -gt 0 ]; then echo "usage: scripts/reproduce.sh [--check]" >&2; exit 2; fi
+if $check; then  # as a test: skip (77, CTest's SKIP_RETURN_CODE) without what it needs
+  command -v jq >/dev/null || { echo "reproduce: jq is missing: not checked" >&2; exit 77; }
+  [ -d ../shared/data/cmu ] || { echo "reproduce: ../shared/data/cmu is missing: not checked" >&2; exit 77; }
+fi
 if [ -z "${KEYPOSE:-}" ]; then scripts/setup.sh build >/dev/null; fi
 command -v jq >/dev/null || { echo "reproduce: jq is missing (apt-get install jq)" >&2; exit 1; }
 keypose=${KEYPOSE:-build/cli/keypose}
-scripts/label_groundtruth.sh "$keypose" >/dev/null
-mkdir -p out
-"$keypose" eval data/manifests/paper_trials.json --with-literal -o out/eval_mean.json -o out/eval_mean.csv
-"$keypose" eval data/manifests/paper_trials.json --with-literal --interval local -o out/eval_local.json -o out/eval_local.csv
-"$keypose" eval data/manifests/extra_trials.json --with-literal -o out/eval_extra.json
+if $check; then
+  out=$(mktemp -d)
+  trap 'rm -rf "$out"' EXIT
+else
+  scripts/label_groundtruth.sh "$keypose" >/dev/null
+  out=out
+  mkdir -p out
+fi
+
+# Every method, in the order of the tables. The paper's three patterns come first (the default,
+# denoised GV), then their literal versions, then the comparison methods and gv-stops.
+gv=(gv:mode=min gv:mode=max gv:mode=both gv:mode=min,literal=true gv:mode=max,literal=true gv:mode=both,literal=true)
+others=(kinesphere:mode=min kinesphere:mode=max kinesphere:mode=both
+        kinesphere:volume=box,mode=min kinesphere:volume=box,mode=max kinesphere:volume=box,mode=both
+        simplify cluster salient salient:error=1 uniform gv-stops)
+settings=()
+for s in "${gv[@]}" "${others[@]}"; do settings+=(--setting "$s"); done
+"$keypose" eval data/manifests/paper_trials.json "${settings[@]}" -o "$out/eval_mean.json" -o "$out/eval_mean.csv"
+"$keypose" eval data/manifests/paper_trials.json "${settings[@]}" --interval local -o "$out/eval_local.json" -o "$out/eval_local.csv"
+"$keypose" eval data/manifests/extra_trials.json "${settings[@]}" -o "$out/eval_extra.json"
+# Takes without ground truth: how many keyposes each method finds (no F can be computed).
+cmu=../shared/data/cmu
+unlabelled=("bvh-daz/10_01.bvh" "bvh-mb/05_20.bvh" "asf-amc/01_01.amc")
+for f in "${unlabelled[@]}"; do
+  for s in gv:mode=max gv:mode=both gv-stops; do
+    name=${s%%:*}
+    params=()
+    if [[ $s == *:* ]]; then IFS=, read -ra kv <<< "${s#*:}"; for p in "${kv[@]}"; do params+=(--param "$p"); done; fi
+    "$keypose" extract "$cmu/$f" --method "$name" "${params[@]}" --format json |
+      jq -c --arg file "$f" --arg spec "$s" '{file: $file, spec: $spec, frames: .frames.count, fps: .frames.fps, keyposes: (.keyposes | length)}'
+  done
+done | jq -s . > "$out/unlabelled.json"
 
 paper='{
   "mean": {"gv:mode=min": 0.295, "gv:mode=max": 0.649, "gv:mode=both": 0.587},
@@ -25,24 +65,87 @@ paper='{
              "124_01": [643, 5], "124_02": [1319, 10]},
   "table3b": {"gv:mode=min": [0.500, 0.500, 0.500], "gv:mode=max": [0.500, 0.600, 0.545], "gv:mode=both": [0.500, 1.000, 0.667]}
 }'
+# How each setting's parameters were chosen (docs/methods.md has the details).
+chosen='{
+  "gv": "σ 0.05 s on ln GV, prominence 0.02: signal-processing argument and the paper'"'"'s counts, before any scoring (docs/denoising.md)",
+  "gv-literal": "none: every extremum of the raw GV",
+  "kinesphere": "the GV method'"'"'s σ; prominence halved, as a volume is a length cubed where GV is one to the sixth (docs/methods.md)",
+  "simplify": "ε = 0.5 × pose spread, one value for every trial: the round value whose keypose counts on these 12 trials come nearest the paper'"'"'s Table 1 counts (counts only, no keypose frames)",
+  "cluster": "δ = 1.5 × pose spread, one value for every trial: the same counts rule",
+  "salient": "told k = the trial'"'"'s number of ground-truth keyposes",
+  "salient:error=1": "its own count: the fewest keys within 1.0 × pose spread, one value for every trial, by the same counts rule",
+  "uniform": "told k = the trial'"'"'s number of ground-truth keyposes",
+  "gv-stops": "no per-motion parameter: constants from signal-processing and physical arguments (docs/methods.md); scored as one variant"
+}'
 
 jqlib='
-def f3: if . == null then "-" else ((. * 1000 | round) as $n | (($n / 1000) | floor | tostring) + "." + ((($n % 1000) | tostring) | ("00" + .) | .[-3:])) end;
-def idx($spec): [.settings[].spec] | index($spec);
-def overall($spec): . as $r | ($r | idx($spec)) as $i | $r.summary.mean_of_category_means[$i];
+def f3: if . == null then "-" else ((. * 1000 | round) as $n | (if $n < 0 then "-" else "" end) + ((($n | fabs) / 1000) | floor | tostring) + "." + (((($n | fabs) % 1000) | tostring) | ("00" + .) | .[-3:])) end;
+def signed: (if . >= 0 then "+" else "" end) + f3;
+def idx($spec): ([.settings[].spec] | index($spec)) // error("reproduce: no setting " + $spec);
+def overall($spec): idx($spec) as $i | .summary.mean_of_category_means[$i];
+def category($c; $spec): idx($spec) as $i | (first(.summary.categories[] | select(.category == $c) | .mean_f[$i]) // error("reproduce: no category " + $c));
+def trial($t): first(.trials[] | select(.trial == $t)) // error("reproduce: no trial " + $t);
+def result($t; $spec): idx($spec) as $i | trial($t).results[$i];
+def field($f): if ($f == "extracted" or $f == "matched" or $f == "truths") then .[$f] | tostring else .[$f] | f3 end;
+def informed($i): .settings[$i].method.count_source // "" | startswith("request");
+def name_of($i): .settings[$i].label;
+def table($specs): . as $r | [$specs[] | . as $s | $r | idx($s)] as $is |
+  "| category (trials) | " + ([$is[] | . as $i | $r | name_of($i)] | join(" | ")) + " |",
+  "|---|" + ([$is[] | "---"] | join("|")) + "|",
+  ($r.summary.categories[] | . as $c | "| \($c.category) (\($c.trials)) | " + ([$is[] | $c.mean_f[.] | f3] | join(" | ")) + " |"),
+  "| **mean of category means** | " + ([$is[] | $r.summary.mean_of_category_means[.] | f3] | join(" | ")) + " |";
+def trial_tables: . as $r | .trials[] | . as $t |
+  "### \($t.trial) (\($t.category), \($t.frames) frames at \($t.fps) fps, \($t.truth_frames | length) ground-truth keyposes)\n",
+  "| Keypose pattern | Precision | Recall | F-measure | extracted | matched |", "|---|---|---|---|---|---|",
+  ([range(0; $r.settings | length)] | .[] as $i | $t.results[$i] |
+    "| \($r | name_of($i)) | \(.precision | f3) | \(.recall | f3) | \(.f_measure | f3) | \(.extracted) | \(.matched) |"),
+  "";
 '
-page=docs/results.md.tmp-$$
-trap 'rm -f "$page"' EXIT
+# {{kind|arg|...}} in the page, looked up in the eval outputs ($m mean, $l local, $e extra, $u
+# unlabelled takes), which the fill below binds.
+filllib='
+def lookup($p):
+  if $p[0] == "mean" then $m | overall($p[1]) | f3
+  elif $p[0] == "local" then $l | overall($p[1]) | f3
+  elif $p[0] == "diff" then (($m | overall($p[1])) - ($m | overall($p[2]))) | signed
+  elif $p[0] == "localdiff" then (($l | overall($p[1])) - ($l | overall($p[2]))) | signed
+  elif $p[0] == "cat" then $m | category($p[1]; $p[2]) | f3
+  elif $p[0] == "catlocal" then $l | category($p[1]; $p[2]) | f3
+  elif $p[0] == "catdiff" then (($m | category($p[1]; $p[2])) - ($m | category($p[1]; $p[3]))) | signed
+  elif $p[0] == "trial" then $m | result($p[1]; $p[2]) | field($p[3])
+  elif $p[0] == "frame" then ($m | result($p[1]; $p[2]).extracted_frames[$p[3] | tonumber] | tostring) // error("reproduce: no frame " + ($p | join("|")))
+  elif $p[0] == "lead" then ($m | trial($p[1]).truth_frames[$p[4] | tonumber] - result($p[1]; $p[2]).extracted_frames[$p[3] | tonumber]) | tostring
+  elif $p[0] == "tolerance" then $m | result($p[1]; $p[2]).tolerance_frames[0] | (. * 10 | round / 10) | tostring
+  elif $p[0] == "extra" then $e | result($p[1]; $p[2]) | field($p[3])
+  elif $p[0] == "extracat" then $e | category($p[1]; $p[2]) | f3
+  elif $p[0] == "truths" then ([$m, $e][] | .trials[] | select(.trial == $p[1]) | .truth_frames | length | tostring) // error("reproduce: no trial " + $p[1])
+  elif $p[0] == "truth" then (first([$m, $e][] | .trials[] | select(.trial == $p[1]) | .truth_frames[$p[2] | tonumber] | tostring)) // error("reproduce: no truth " + ($p | join("|")))
+  elif $p[0] == "frames" then (first([$m, $e][] | .trials[] | select(.trial == $p[1]) | .frames | tostring)) // error("reproduce: no trial " + $p[1])
+  elif $p[0] == "total" then $m | idx($p[1]) as $i | [.trials[].results[$i].extracted] | add | tostring
+  elif $p[0] == "totaltruths" then $m | [.trials[].truth_frames | length] | add | tostring
+  elif $p[0] == "order" then $m | . as $r | [$p[1:][] | . as $s | {s: $s, f: ($r | overall($s))}] | sort_by(-.f) | map(.s as $s | $r.settings[$r | idx($s)].label) | join(" > ")
+  elif $p[0] == "best" then $m | . as $r | [range(0; .settings | length)] | max_by($r.summary.mean_of_category_means[.]) | . as $i | $r.settings[$i].label
+  elif $p[0] == "settings" then $m | .settings | length | tostring
+  elif $p[0] == "unlabelled" then (first($u[] | select(.file == $p[1] and .spec == $p[2]) | .keyposes | tostring)) // error("reproduce: no unlabelled " + ($p | join("|")))
+  else error("reproduce: unknown placeholder {{" + ($p | join("|")) + "}}") end;
+'
+page=$(mktemp)
+trap 'rm -f "$page"; if $check; then rm -rf "$out"; fi' EXIT
+all=("${gv[@]}" "${others[@]}")
+gv_and_new=("${gv[@]}" gv-stops)
+specs_json() { printf '%s\n' "$@" | jq -R . | jq -s -c .; }
 {
 cat <<'MD'
 # Reproduction of the paper's evaluation on CMU data
 
 Generated by `scripts/reproduce.sh` from the outputs of `keypose eval` (`out/eval_*.json`); do not edit
-by hand, rerun the script. Method: Kondo, Miura, Matsuo, Tajima, *Keypose Extraction by Statistical
-Analysis of Motion Capture Data* (see `../shared/docs/method.md`). Protocol: one-to-one matching, a match when
-the time difference is less than 1/4 of the keypose interval, P/R/F per trial, the mean F of each
-category, then the mean of the category means (paper §3.2). Ground truth: `data/groundtruth/` (rules
-in its README; made by `keypose label`, from joint trajectories only, never from the GV).
+by hand, rerun the script (`scripts/reproduce.sh --check` says whether this page is current). Method:
+Kondo, Miura, Matsuo, Tajima, *Keypose Extraction by Statistical Analysis of Motion Capture Data* (see
+`../shared/docs/method.md`). Protocol: one-to-one matching, a match when the time difference is less
+than 1/4 of the keypose interval, P/R/F per trial, the mean F of each category, then the mean of the
+category means (paper §3.2). Ground truth: `data/groundtruth/` (rules in its README; made by `keypose
+label`, from joint trajectories only, never from the GV). Every method of `docs/methods.md` is run by
+the same `keypose eval`, on the same trials, against the same ground truth.
 
 ## What could be reproduced
 
@@ -62,20 +165,22 @@ MD
 echo "| trial | category | frames (ours / paper) | keyposes (ours / paper) | labels |"
 echo "|---|---|---|---|---|"
 jq -r --argjson p "$paper" '.trials[] | . as $t | $p.counts[$t.trial] as $c |
-  "| \($t.trial) | \($t.category) | \($t.frames) / \($c[0]) | \($t.truth_frames | length) / \($c[1]) | \($t.truth_frames | map(tostring) | join(", ")) |"' out/eval_mean.json
+  "| \($t.trial) | \($t.category) | \($t.frames) / \($c[0]) | \($t.truth_frames | length) / \($c[1]) | \($t.truth_frames | map(tostring) | join(", ")) |"' "$out/eval_mean.json"
 cat <<'MD'
 
-Walk: our heel-strike rule finds 5 strikes in each walk; the paper has 4 for 07_01. Its fifth strike
-here is at frame 312 of 316, 3 frames (0.025 s) before the last frame: a real maximum of the heel's
-forward offset, but one that a labeller looking at the poses may well leave out (07_02 likewise
-starts with a strike at frame 6, and the paper does count 5 there). Run: every run clip here holds 3 heel
-strikes (a step lasts about 0.37 s and the clips 1.1–1.2 s); the paper counts 4, which no heel-strike
-rule can find inside these clips (for 09_03 the paper's clip is a different, longer one). The paper
-may have counted the foot already on the ground in the first frame. Soccer kick: our rule gives the
-upright posture, three steps (the last being the plant of the support foot), the kick and the
-follow-through, 6 where the paper has 5 — the paper probably did not count one of the steps. Baseball
-pitch: 5 per pitch, 10 for the two pitches of 124_02, as in the paper. Charleston: the foot-up events
-give 10 and 10 where the paper has 10 and 12.
+Walk: our heel-strike rule finds {{truths|07_01}}, {{truths|07_02}} and {{truths|07_03}} strikes in the
+three walks; the paper has 4, 5 and 5. The last strike of 07_01 is at frame {{truth|07_01|-1}} of
+{{frames|07_01}}, just before the end of the clip: a real maximum of the heel's forward offset, but one
+that a labeller looking at the poses may well leave out (07_02 likewise starts with a strike at frame
+{{truth|07_02|0}}, and the paper does count 5 there). Run: every run clip here holds
+{{truths|09_01}} heel strikes (a step lasts about 0.37 s and the clips 1.1–1.2 s); the paper counts 4,
+which no heel-strike rule can find inside these clips (for 09_03 the paper's clip is a different,
+longer one). The paper may have counted the foot already on the ground in the first frame. Soccer kick:
+our rule gives the upright posture, the steps (the last being the plant of the support foot), the kick
+and the follow-through, {{truths|10_05}} and {{truths|10_06}} where the paper has 5 — the paper
+probably did not count one of the steps. Baseball pitch: 5 per pitch, {{truths|124_01}} and
+{{truths|124_02}} for the one and two pitches, as in the paper. Charleston: all four poses of Table 2
+give {{truths|93_04}} and {{truths|93_05}} where the paper has 10 and 12.
 
 ## Mean F over categories: ours against the paper
 
@@ -83,9 +188,9 @@ MD
 echo "| pattern | paper | ours, default GV | ours, literal GV | ours, default, local interval | ours, literal, local interval |"
 echo "|---|---|---|---|---|---|"
 for mode in min max both; do
-  jq -r --slurpfile l out/eval_local.json --argjson p "$paper" --arg m "$mode" "$jqlib"'
+  jq -r --slurpfile l "$out/eval_local.json" --argjson p "$paper" --arg m "$mode" "$jqlib"'
     . as $r | "gv:mode=\($m)" as $s | "gv:mode=\($m),literal=true" as $sl |
-    "| \(if $m == "min" then "minima only" elif $m == "max" then "maxima only" else "minima and maxima" end) | \($p.mean[$s] | f3) | \($r | overall($s) | f3) | \($r | overall($sl) | f3) | \($l[0] | overall($s) | f3) | \($l[0] | overall($sl) | f3) |"' out/eval_mean.json
+    "| \(if $m == "min" then "minima only" elif $m == "max" then "maxima only" else "minima and maxima" end) | \($p.mean[$s] | f3) | \($r | overall($s) | f3) | \($r | overall($sl) | f3) | \($l[0] | overall($s) | f3) | \($l[0] | overall($sl) | f3) |"' "$out/eval_mean.json"
 done
 cat <<'MD'
 
@@ -95,23 +200,82 @@ GV (`gv:mode=...,literal=true`), the paper's method read to the letter. "Mean in
 is the mean spacing of the trial's ground truth; "local interval" is the spacing to the nearest
 neighbouring truth.
 
-## F-measure per category (the paper's Fig. 4), mean interval
+## Every method: mean F over categories
+
+One `keypose eval` runs all {{settings}} settings. **Count-informed**: salient poses and uniform
+sampling are told how many ground-truth keyposes the trial has (`MethodRequest::keypose_count`, never
+their frames) and place exactly that many, so their recall and precision are equal by construction.
+That is information no GV method, nor any method a user could run on an unlabelled take, is given, so
+they are not a like-for-like comparison; `salient:error=1` is the same method with a count it chooses
+itself and is the fair column. The other methods take no count.
 
 MD
-jq -r "$jqlib"'. as $r | "| category (trials) | " + ([.settings[].label] | join(" | ")) + " |",
-  "|---|" + ([.settings[] | "---"] | join("|")) + "|",
-  (.summary.categories[] | "| \(.category) (\(.trials)) | " + (.mean_f | map(f3) | join(" | ")) + " |"),
-  "| **mean of category means** | " + (.summary.mean_of_category_means | map(f3) | join(" | ")) + " |"' out/eval_mean.json
+echo "| method | spec | count | mean interval | local interval | how its parameters were chosen |"
+echo "|---|---|---|---|---|---|"
+jq -r --slurpfile l "$out/eval_local.json" --argjson c "$chosen" "$jqlib"'. as $r | range(0; .settings | length) as $i |
+  $r.settings[$i] as $s | ($s.method.method + (if $s.method.literal == true then "-literal" else "" end)) as $key |
+  "| \($r | name_of($i)) | `\($s.spec)` | \(if $r | informed($i) then "told (count-informed)" else "its own" end) | \($r.summary.mean_of_category_means[$i] | f3) | \($l[0].summary.mean_of_category_means[$i] | f3) | \($c[$s.spec] // $c[$key] // error("reproduce: how was " + $s.spec + " chosen?")) |"' "$out/eval_mean.json"
+cat <<'MD'
+
+## F-measure per category (the paper's Fig. 4), mean interval
+
+The paper's three patterns, default and literal, and the extractor for non-periodic motion
+(`gv-stops`, docs/methods.md):
+
+MD
+jq -r --argjson s "$(specs_json "${gv_and_new[@]}")" "$jqlib"'table($s)' "$out/eval_mean.json"
+cat <<'MD'
+
+The comparison methods of docs/methods.md (kinesphere hull and box with the paper's three patterns,
+curve simplification, clustering, salient poses, uniform sampling), with `gv-stops`
+again for reference:
+
+MD
+jq -r --argjson s "$(specs_json "${others[@]}")" "$jqlib"'table($s)' "$out/eval_mean.json"
 cat <<'MD'
 
 The same with the local interval:
 
 MD
-jq -r "$jqlib"'. as $r | "| category (trials) | " + ([.settings[].label] | join(" | ")) + " |",
-  "|---|" + ([.settings[] | "---"] | join("|")) + "|",
-  (.summary.categories[] | "| \(.category) (\(.trials)) | " + (.mean_f | map(f3) | join(" | ")) + " |"),
-  "| **mean of category means** | " + (.summary.mean_of_category_means | map(f3) | join(" | ")) + " |"' out/eval_local.json
+jq -r --argjson s "$(specs_json "${gv_and_new[@]}")" "$jqlib"'table($s)' "$out/eval_local.json"
+echo
+jq -r --argjson s "$(specs_json "${others[@]}")" "$jqlib"'table($s)' "$out/eval_local.json"
 cat <<'MD'
+
+## `gv-stops`: how it was made, and what one look at the scores may have cost
+
+`gv-stops` (docs/methods.md) keeps the paper's GV maxima and adds the moments the body stops: the
+first and last frame of a hold (the pose speed below 0.25 body sizes per second) and dips of the pose
+speed deeper than three times the noise the curve itself shows; events within the smoothing's
+resolution are one keypose. Its design and constants were written down and committed before its first
+score (docs/methods.md: the principle behind each constant, and what was looked at while designing:
+curves and plots of 07_01, 10_05, 10_06, 124_01 and 124_02 with their ground truth, and the keyposes,
+not the scores, of a first build). **It was scored once, as one variant; nothing was changed after
+that score.** Its numbers on the paper's trials are therefore not selected among variants, but the
+design did see pictures of three of the five categories' ground truth (walk, soccer kick, baseball
+pitch), so the held-out check below matters. It uses neither the category, nor the periodic flag, nor a keypose count, nor any labelling
+code.
+
+| | GV max | GV both | `gv-stops` | change against GV max |
+|---|---|---|---|---|
+| walk | {{cat|walk|gv:mode=max}} | {{cat|walk|gv:mode=both}} | {{cat|walk|gv-stops}} | {{catdiff|walk|gv-stops|gv:mode=max}} |
+| run | {{cat|run|gv:mode=max}} | {{cat|run|gv:mode=both}} | {{cat|run|gv-stops}} | {{catdiff|run|gv-stops|gv:mode=max}} |
+| charleston | {{cat|charleston|gv:mode=max}} | {{cat|charleston|gv:mode=both}} | {{cat|charleston|gv-stops}} | {{catdiff|charleston|gv-stops|gv:mode=max}} |
+| soccer kick | {{cat|soccer kick|gv:mode=max}} | {{cat|soccer kick|gv:mode=both}} | {{cat|soccer kick|gv-stops}} | {{catdiff|soccer kick|gv-stops|gv:mode=max}} |
+| baseball pitch | {{cat|baseball pitch|gv:mode=max}} | {{cat|baseball pitch|gv:mode=both}} | {{cat|baseball pitch|gv-stops}} | {{catdiff|baseball pitch|gv-stops|gv:mode=max}} |
+| **mean of category means** | {{mean|gv:mode=max}} | {{mean|gv:mode=both}} | {{mean|gv-stops}} | {{diff|gv-stops|gv:mode=max}} |
+| mean of category means, local interval | {{local|gv:mode=max}} | {{local|gv:mode=both}} | {{local|gv-stops}} | {{localdiff|gv-stops|gv:mode=max}} |
+| keyposes extracted, all 12 trials ({{totaltruths}} truths) | {{total|gv:mode=max}} | {{total|gv:mode=both}} | {{total|gv-stops}} | |
+
+**Held-out check.** No non-periodic take with ground truth is left over: the only other kick,
+`bvh-daz/10_01`, is refused by the `soccer-kick` rule (it has no approach steps), and the labelling rules
+may not be changed for it. What is held out: the run 09_11, and the three walks on another rig at
+another frame rate (the iClone CC_Base retargeting at 60 fps, labelled by the unchanged `walk` rule; the
+same takes as 07_01–07_03, so a check of skeleton and rate, not of new motion). On them `gv-stops`
+gives F {{extracat|run|gv-stops}} (run, GV max {{extracat|run|gv:mode=max}}) and
+{{extracat|walk, iClone rig|gv-stops}} (iClone walks, GV max {{extracat|walk, iClone rig|gv:mode=max}}): it
+does not hurt the periodic motions it was not looked at on. Whether its gain on the kick and the pitch
+holds on other kicks and pitches is **not tested** here.
 
 ## Soccer kick 10_05 against the paper's Table 3b (mean interval)
 
@@ -123,31 +287,54 @@ echo "|---|---|---|---|"
 for mode in min max both; do
   jq -r --argjson p "$paper" --arg m "$mode" "$jqlib"'
     . as $r | "gv:mode=\($m)" as $s | ($r | idx($s)) as $i | ($r | idx($s + ",literal=true")) as $j |
-    (.trials[] | select(.trial == "10_05")) as $t |
-    "| \(if $m == "min" then "Local minimum" elif $m == "max" then "Local maximum" else "Local minimum + Local maximum" end) | \($p.table3b[$s] | map(f3) | join(" / ")) | \($t.results[$i] | [.precision, .recall, .f_measure] | map(f3) | join(" / ")) | \($t.results[$j] | [.precision, .recall, .f_measure] | map(f3) | join(" / ")) |"' out/eval_mean.json
+    ($r | trial("10_05")) as $t |
+    "| \(if $m == "min" then "Local minimum" elif $m == "max" then "Local maximum" else "Local minimum + Local maximum" end) | \($p.table3b[$s] | map(f3) | join(" / ")) | \($t.results[$i] | [.precision, .recall, .f_measure] | map(f3) | join(" / ")) | \($t.results[$j] | [.precision, .recall, .f_measure] | map(f3) | join(" / ")) |"' "$out/eval_mean.json"
 done
 cat <<'MD'
 
 ## Every trial in the layout of the paper's Table 3 (mean interval)
 
 MD
-jq -r "$jqlib"'. as $r | .trials[] | . as $t |
-  "### \($t.trial) (\($t.category), \($t.frames) frames at \($t.fps) fps, \($t.truth_frames | length) ground-truth keyposes)\n",
-  "| Keypose pattern | Precision | Recall | F-measure | extracted | matched |", "|---|---|---|---|---|---|",
-  ([range(0; $r.settings | length)] | .[] as $i | $t.results[$i] |
-    "| \($r.settings[$i].label) | \(.precision | f3) | \(.recall | f3) | \(.f_measure | f3) | \(.extracted) | \(.matched) |"),
-  ""' out/eval_mean.json
+jq -r "$jqlib"'trial_tables' "$out/eval_mean.json"
 cat <<'MD'
 ## Other takes (not in the paper)
 
+`data/manifests/extra_trials.json`: the run 09_11 and the iClone walks (see above), every method,
+mean interval.
+
 MD
-jq -r "$jqlib"'. as $r | .trials[] | . as $t |
-  "### \($t.trial) (\($t.category), \($t.frames) frames, \($t.truth_frames | length) ground-truth keyposes)\n",
-  "| Keypose pattern | Precision | Recall | F-measure |", "|---|---|---|---|",
-  ([range(0; $r.settings | length)] | .[] as $i | $t.results[$i] |
-    "| \($r.settings[$i].label) | \(.precision | f3) | \(.recall | f3) | \(.f_measure | f3) |"), ""' out/eval_extra.json
+jq -r --argjson s "$(specs_json "${gv_and_new[@]}")" "$jqlib"'table($s)' "$out/eval_extra.json"
+echo
+jq -r --argjson s "$(specs_json "${others[@]}")" "$jqlib"'table($s)' "$out/eval_extra.json"
+echo
+jq -r "$jqlib"'trial_tables' "$out/eval_extra.json"
+cat <<'MD'
+### Takes without ground truth: how many keyposes
+
+No rule of Table 2 labels these (see `data/groundtruth/README.md`), so only the number of keyposes each
+extractor finds can be shown.
+
+MD
+echo "| take | frames | GV max | GV both | GV max + stops |"
+echo "|---|---|---|---|---|"
+jq -r 'group_by(.file)[] | . as $g | "| `\($g[0].file)` | \($g[0].frames) at \($g[0].fps) fps | " +
+  ([("gv:mode=max", "gv:mode=both", "gv-stops") as $s | $g[] | select(.spec == $s) | .keyposes | tostring] | join(" | ")) + " |"' "$out/unlabelled.json"
+echo
 cat docs/results_discussion.md
 } > "$page"
-mv "$page" docs/results.md
-trap - EXIT
+
+# Fill every {{placeholder}} of the page from the eval outputs; an unknown one stops the script.
+filled=$(mktemp)
+jq -Rr --slurp --slurpfile m "$out/eval_mean.json" --slurpfile l "$out/eval_local.json" \
+  --slurpfile e "$out/eval_extra.json" --slurpfile u "$out/unlabelled.json" \
+  '$m[0] as $m | $l[0] as $l | $e[0] as $e | $u[0] as $u | '"$jqlib$filllib"'
+   gsub("\\{\\{(?<k>[^}]*)\\}\\}"; lookup(.k | split("|")))' "$page" > "$filled"
+mv "$filled" "$page"
+if grep -n '{{' "$page" >&2; then echo "reproduce: placeholders left unfilled" >&2; exit 1; fi
+if $check; then
+  if diff -u docs/results.md "$page" >&2; then echo "reproduce: docs/results.md is current"; exit 0; fi
+  echo "reproduce: docs/results.md differs from what the script makes (rerun scripts/reproduce.sh)" >&2
+  exit 1
+fi
+cp "$page" docs/results.md
 echo "reproduce: wrote docs/results.md"
