@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 
 #include "keypose/methods/method_parameters.hpp"
 #include "keypose/methods/plain_keypose.hpp"
@@ -42,8 +41,6 @@ nlohmann::ordered_json GvStopsMethod::settings() const {
   j["still_body_sizes_per_s"] = settings_.still_body_sizes_per_second;
   j["dip_noise_factor"] = settings_.dip_noise_factor;
   j["merge_window_s"] = gaussian_fwhm(settings_.smoothing_sigma_seconds);
-  j["stops"] = "holds (pose speed below the still threshold for at least the merge window): first and last frame; "
-               "dips of ln pose speed with prominence >= dip_noise_factor x the noise estimated from the curve";
   return j;
 }
 
