@@ -6,9 +6,9 @@
 # local tolerance, and on the extra takes, and writes the page from those JSON outputs.
 # Every number on the page comes from these runs: the tables are printed from the JSON, and the
 # prose (the page's paragraphs here and docs/results_discussion.md) cites numbers through
-# {{placeholders}} that fill_placeholders (below) looks up in the same JSON, so that no number
-# can go stale. Only the paper's own numbers are typed in (below, from its Table 1, Table 3 and
-# §3.2).
+# {{kind|argument|...}} placeholders that `lookup` (filllib, below) finds in the same JSON; no
+# number can go stale, and an unknown placeholder stops the script. Only the paper's own numbers
+# are typed in (below, from its Table 1, Table 3 and §3.2).
 #   scripts/reproduce.sh            (needs ../shared/data/cmu; jq from Debian)
 #   KEYPOSE=path/to/keypose scripts/reproduce.sh    (use that binary, skip the build)
 #   scripts/reproduce.sh --check    (relabel nothing, write nothing in the tree: rebuild the page
