@@ -36,8 +36,12 @@ keypose_add_test_program(method_tests
   methods/body_axes_test.cpp
   methods/convex_hull_test.cpp
   methods/curve_simplification_method_test.cpp
+  methods/gv_stops_method_test.cpp
   methods/kinesphere_method_test.cpp
   methods/method_registry_test.cpp
+  methods/motion_stops_test.cpp
+  methods/noise_level_test.cpp
+  methods/pose_speed_test.cpp
   methods/pose_trajectory_test.cpp
   methods/salient_poses_method_test.cpp
   methods/sample_methods_test.cpp
@@ -89,3 +93,8 @@ target_link_libraries(render_cli_tests PRIVATE keypose_render PkgConfig::CAIRO p
                                                nlohmann_json::nlohmann_json)
 add_dependencies(render_cli_tests keypose)
 
+# The committed docs/results.md is what scripts/reproduce.sh makes from the current code and
+# ground truth (skipped without the CMU corpus beside the repository, or without jq).
+add_test(NAME reproduce_page_is_current COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/reproduce.sh --check)
+set_tests_properties(reproduce_page_is_current PROPERTIES
+  ENVIRONMENT "KEYPOSE=$<TARGET_FILE:keypose>" SKIP_RETURN_CODE 77 TIMEOUT 300)
