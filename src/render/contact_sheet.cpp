@@ -235,16 +235,8 @@ void draw_cell_frame(cairo_t* cr, const ContactSheet& s, const ContactSheetLayou
   const double first = c.ground_y + 22;
   draw_text(cr, c.centre_x, first, f.caption, caption_font, greys::text, Align::center);
   // A label wider than the cell is cut with an ellipsis.
-  std::string kind(f.label.empty() ? kind_name(f.kind) : std::string_view(f.label));
-  const double room = l.cell_width - 40;
-  if (text_width(cr, kind, kind_font) > room) {
-    while (!kind.empty() && text_width(cr, kind + "\u2026", kind_font) > room) {
-      // Drop one whole UTF-8 character: its continuation bytes, then its lead byte.
-      while (!kind.empty() && (static_cast<unsigned char>(kind.back()) & 0xC0) == 0x80) kind.pop_back();
-      if (!kind.empty()) kind.pop_back();
-    }
-    kind += "\u2026";
-  }
+  const std::string kind =
+      fit_text(cr, f.label.empty() ? kind_name(f.kind) : std::string_view(f.label), kind_font, l.cell_width - 40);
   const double w = text_width(cr, kind, kind_font);
   const double x = c.centre_x - (w + 16) / 2;
   draw_keypose_marker(cr, x + 5, first + 15, f.kind, 5);

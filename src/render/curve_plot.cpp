@@ -310,8 +310,12 @@ void draw(cairo_t* cr, const Layout& l, const CurvePlot& p) {
   for (const CurveMarker& m : p.keyposes) draw_keypose_marker(cr, f.x(m.time), f.y(m.value), m.kind, marker_size);
 
   draw_axes(cr, l, p);
-  draw_text(cr, f.plot_left, l.title_baseline, p.title, title_font, greys::text);
-  if (!p.subtitle.empty()) draw_text(cr, f.plot_left, l.subtitle_baseline, p.subtitle, subtitle_font, greys::secondary_text);
+  const double room = f.plot_right - f.plot_left;
+  draw_text(cr, f.plot_left, l.title_baseline, fit_text(cr, p.title, title_font, room), title_font, greys::text);
+  if (!p.subtitle.empty()) {
+    draw_text(cr, f.plot_left, l.subtitle_baseline, fit_text(cr, p.subtitle, subtitle_font, room), subtitle_font,
+              greys::secondary_text);
+  }
   for (const LegendEntry& e : l.legend) {
     draw_swatch(cr, e);
     draw_text(cr, e.x + swatch_width + 7, centred_baseline(e.y, legend_font), e.text, legend_font, greys::text);

@@ -71,6 +71,17 @@ double text_width(cairo_t* cr, std::string_view text, Font font) {
   return w;
 }
 
+std::string fit_text(cairo_t* cr, std::string_view text, Font font, double max_width) {
+  std::string out(text);
+  if (text_width(cr, out, font) <= max_width) return out;
+  while (!out.empty() && text_width(cr, out + "\u2026", font) > max_width) {
+    // Drop one whole UTF-8 character: its continuation bytes, then its lead byte.
+    while (!out.empty() && (static_cast<unsigned char>(out.back()) & 0xC0) == 0x80) out.pop_back();
+    if (!out.empty()) out.pop_back();
+  }
+  return out + "\u2026";
+}
+
 void draw_text(cairo_t* cr, double x, double baseline, std::string_view text, Font font, Rgb colour, Align align) {
   const std::vector<Run> runs = split_runs(text);
   double width = 0;

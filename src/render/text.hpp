@@ -2,6 +2,7 @@
 // hold superscripts written "^{...}", e.g. "GV^{1/6}".
 #pragma once
 
+#include <string>
 #include <string_view>
 
 #include <cairo.h>
@@ -19,6 +20,9 @@ struct Font {
 
 /// Advance width of `text` in pixels.
 [[nodiscard]] double text_width(cairo_t* cr, std::string_view text, Font font);
+
+/// `text`, cut with an ellipsis (at whole UTF-8 characters) when wider than `max_width`.
+[[nodiscard]] std::string fit_text(cairo_t* cr, std::string_view text, Font font, double max_width);
 
 /// Draws `text` with its baseline at y, aligned on x.
 void draw_text(cairo_t* cr, double x, double baseline, std::string_view text, Font font, Rgb colour,
