@@ -26,6 +26,7 @@ add_library(keypose_readers
   readers/frame_rate.cpp
   readers/mapping_file.cpp
   readers/motion_file.cpp
+  readers/motion_folder.cpp
   readers/text_scanner.cpp
 )
 add_library(keypose::readers ALIAS keypose_readers)

@@ -28,6 +28,7 @@ keypose_add_test_program(reader_tests
   readers/cmu_corpus_test.cpp
   readers/cross_format_test.cpp
   readers/mapping_file_test.cpp
+  readers/motion_folder_test.cpp
   readers/text_scanner_test.cpp
 )
 target_link_libraries(reader_tests PRIVATE keypose_readers)

@@ -20,11 +20,16 @@ std::string lower(std::string s) {
 
 }  // namespace
 
-MotionFormat detect_motion_format(const std::string& path) {
+MotionFormat detect_motion_format_by_name(const std::string& path) {
   const std::string ext = lower(fs::path(path).extension().string());
   if (ext == ".bvh") return MotionFormat::bvh;
   if (ext == ".amc") return MotionFormat::amc;
   if (ext == ".asf") return MotionFormat::asf;
+  return MotionFormat::unknown;
+}
+
+MotionFormat detect_motion_format(const std::string& path) {
+  if (const MotionFormat by_name = detect_motion_format_by_name(path); by_name != MotionFormat::unknown) return by_name;
   std::ifstream in(path, std::ios::binary);
   std::string head(512, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));

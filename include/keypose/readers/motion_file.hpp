@@ -15,6 +15,8 @@ enum class MotionFormat { bvh, amc, asf, unknown };
 
 /// By extension (.bvh, .amc, .asf, any case), else by the first bytes of the file.
 [[nodiscard]] MotionFormat detect_motion_format(const std::string& path);
+/// By extension only (no file access); unknown for any other extension.
+[[nodiscard]] MotionFormat detect_motion_format_by_name(const std::string& path);
 
 /// The ASF of a CMU AMC by naming: "07_01.amc" pairs with "07.asf" in the same folder or its
 /// parent; failing that, the folder's only ASF. nullopt when nothing fits.

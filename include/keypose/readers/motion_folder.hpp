@@ -1,0 +1,25 @@
+// The motion files a batch works on: files given one by one and every motion file found
+// below given folders.
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "keypose/core/error.hpp"
+
+namespace keypose {
+
+struct MotionInput {
+  std::string path;      ///< As given, or the given folder joined with the file's relative path.
+  std::string relative;  ///< Path below the given folder; the file name for a file given alone.
+};
+
+/// Expands `paths`: a file is taken as it is (whatever its extension, so that the reader
+/// decides what it is); a folder is searched recursively for .bvh and .amc files (any case),
+/// in sorted order. ASF skeletons are not motions and are not listed. A path that does not
+/// exist is an io error; an empty folder is not (the batch then has nothing to do). A file
+/// reached twice (a folder and its subfolder both given) is listed once, first come.
+[[nodiscard]] Result<std::vector<MotionInput>> collect_motion_files(std::span<const std::string> paths);
+
+}  // namespace keypose
