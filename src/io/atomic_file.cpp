@@ -54,46 +54,77 @@ void remove_temporary_files_now() {
   }
 }
 
-Status write_file_atomically(const std::string& path, std::string_view content) {
+Result<AtomicFileWriter> AtomicFileWriter::create(const std::string& path) {
   const std::filesystem::path target(path);
   const std::filesystem::path folder = target.parent_path().empty() ? "." : target.parent_path();
   std::string temp = (folder / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
   const int fd = ::mkstemp(temp.data());
   if (fd < 0) return io_error(path, "cannot create a temporary file next to the output");
   const int slot = claim_slot(temp);
-  auto fail = [&](const std::string& what) -> Status {
-    Error e = io_error(path, what);
-    ::close(fd);
-    ::unlink(temp.c_str());
-    release_slot(slot);
-    return e;
-  };
   ::fchmod(fd, 0644);
-  const char* data = content.data();
-  std::size_t left = content.size();
+  return AtomicFileWriter(path, std::move(temp), fd, slot);
+}
+
+AtomicFileWriter::AtomicFileWriter(AtomicFileWriter&& other) noexcept
+    : path_(std::move(other.path_)), temp_(std::move(other.temp_)), fd_(std::exchange(other.fd_, -1)),
+      slot_(std::exchange(other.slot_, -1)) {}
+
+AtomicFileWriter::~AtomicFileWriter() { discard(); }
+
+void AtomicFileWriter::discard() {
+  if (fd_ < 0) return;
+  ::close(fd_);
+  ::unlink(temp_.c_str());
+  release_slot(slot_);
+  fd_ = -1;
+  slot_ = -1;
+}
+
+Status AtomicFileWriter::append(std::string_view data) {
+  const char* next = data.data();
+  std::size_t left = data.size();
   while (left > 0) {
-    const ssize_t wrote = ::write(fd, data, left);
+    const ssize_t wrote = ::write(fd_, next, left);
     if (wrote < 0) {
       if (errno == EINTR) continue;
-      return fail("cannot write the output");
+      Error e = io_error(path_, "cannot write the output");
+      discard();
+      return e;
     }
-    data += wrote;
+    next += wrote;
     left -= static_cast<std::size_t>(wrote);
   }
-  if (::fsync(fd) != 0) return fail("cannot flush the output to disk");
-  if (::close(fd) != 0) {
-    ::unlink(temp.c_str());
-    release_slot(slot);
-    return io_error(path, "cannot close the output");
-  }
-  if (::rename(temp.c_str(), path.c_str()) != 0) {
-    Error e = io_error(path, "cannot move the output into place");
-    ::unlink(temp.c_str());
-    release_slot(slot);
+  return {};
+}
+
+Status AtomicFileWriter::commit() {
+  if (::fsync(fd_) != 0) {
+    Error e = io_error(path_, "cannot flush the output to disk");
+    discard();
     return e;
   }
-  release_slot(slot);
+  const int fd = std::exchange(fd_, -1);
+  if (::close(fd) != 0) {
+    Error e = io_error(path_, "cannot close the output");
+    ::unlink(temp_.c_str());
+    release_slot(std::exchange(slot_, -1));
+    return e;
+  }
+  if (::rename(temp_.c_str(), path_.c_str()) != 0) {
+    Error e = io_error(path_, "cannot move the output into place");
+    ::unlink(temp_.c_str());
+    release_slot(std::exchange(slot_, -1));
+    return e;
+  }
+  release_slot(std::exchange(slot_, -1));
   return {};
+}
+
+Status write_file_atomically(const std::string& path, std::string_view content) {
+  Result<AtomicFileWriter> writer = AtomicFileWriter::create(path);
+  if (!writer) return std::move(writer).error();
+  if (Status st = writer->append(content); !st) return st;
+  return writer->commit();
 }
 
 }  // namespace keypose

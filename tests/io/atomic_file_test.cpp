@@ -54,5 +54,23 @@ TEST_F(AtomicFile, InterruptCleanupRemovesOnlyTemporaries) {
   EXPECT_EQ(slurp(target), "done");
 }
 
+TEST_F(AtomicFile, WriterShowsNothingUntilCommitted) {
+  const fs::path target = dir_ / "lines.jsonl";
+  {
+    Result<AtomicFileWriter> w = AtomicFileWriter::create(target.string());
+    ASSERT_TRUE(w.ok());
+    ASSERT_TRUE(w->append("one\n").ok());
+    EXPECT_FALSE(fs::exists(target));
+  }  // dropped without commit: the temporary goes too
+  EXPECT_EQ(entries(), 0u);
+  Result<AtomicFileWriter> w = AtomicFileWriter::create(target.string());
+  ASSERT_TRUE(w.ok());
+  ASSERT_TRUE(w->append("one\n").ok());
+  ASSERT_TRUE(w->append("two\n").ok());
+  ASSERT_TRUE(w->commit().ok());
+  EXPECT_EQ(slurp(target), "one\ntwo\n");
+  EXPECT_EQ(entries(), 1u);
+}
+
 }  // namespace
 }  // namespace keypose

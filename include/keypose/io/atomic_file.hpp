@@ -4,6 +4,7 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "keypose/core/error.hpp"
 
@@ -12,6 +13,32 @@ namespace keypose {
 /// Writes `content` to `path` atomically. On failure nothing is left behind and the
 /// previous file, if any, is untouched.
 [[nodiscard]] Status write_file_atomically(const std::string& path, std::string_view content);
+
+/// The same for content produced in pieces (so it need not be held in memory at once):
+/// append() goes to the temporary file, commit() flushes and renames it over `path`.
+/// Destroyed without a successful commit(), it removes the temporary file.
+class AtomicFileWriter {
+ public:
+  [[nodiscard]] static Result<AtomicFileWriter> create(const std::string& path);
+  AtomicFileWriter(AtomicFileWriter&& other) noexcept;
+  AtomicFileWriter& operator=(AtomicFileWriter&&) = delete;
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+  ~AtomicFileWriter();
+
+  [[nodiscard]] Status append(std::string_view data);
+  [[nodiscard]] Status commit();
+
+ private:
+  AtomicFileWriter(std::string path, std::string temp, int fd, int slot)
+      : path_(std::move(path)), temp_(std::move(temp)), fd_(fd), slot_(slot) {}
+  void discard();
+
+  std::string path_;
+  std::string temp_;
+  int fd_ = -1;
+  int slot_ = -1;
+};
 
 /// Removes temporary files this process is writing; safe to call from a signal handler.
 void remove_temporary_files_now();
