@@ -1,7 +1,11 @@
 add_library(keypose_cli_support STATIC
+  batch_extraction.cpp
   extraction_options.cpp
+  extraction_report.cpp
   input_options.cpp
+  jsonl_journal.cpp
   output.cpp
+  progress_bar.cpp
   report_table.cpp
   command_curve.cpp
   command_extract.cpp

@@ -1,10 +1,16 @@
-// keypose extract: the keyposes of one motion, as a table, JSON or CSV.
+// keypose extract: the keyposes of one motion, as a table, JSON or CSV; or of many motions
+// (several files, folders, or --output-dir) into an output folder.
+#include <filesystem>
+
 #include <fmt/format.h>
 
+#include "batch_extraction.hpp"
 #include "commands.hpp"
 #include "extraction_options.hpp"
+#include "extraction_report.hpp"
 #include "input_options.hpp"
 #include "output.hpp"
+#include "progress_bar.hpp"
 #include "report_table.hpp"
 
 namespace keypose::cli {
@@ -12,40 +18,65 @@ namespace keypose::cli {
 namespace {
 
 struct ExtractCommand {
-  std::string file;
+  std::vector<std::string> files;
   std::string output;
   std::string format;
   InputOptions input;
   ExtractionOptions extraction;
+  std::string output_dir;
+  unsigned jobs = 0;
+  bool jsonl = false;
+  bool resume = false;
+  bool quiet = false;
+
+  [[nodiscard]] bool is_batch() const {
+    return files.size() > 1 || !output_dir.empty() || std::filesystem::is_directory(files.front());
+  }
 
   int run() const {
+    Result<std::unique_ptr<KeyposeMethod>> method = extraction.make();
+    if (!is_batch()) {
+      if (jobs > 0 || jsonl || resume || quiet) {
+        return fail(make_error(ErrorKind::bad_usage, {}, "--jobs, --jsonl, --resume and --quiet are for batches",
+                               "give an output folder with --output-dir DIR"));
+      }
+      if (!method) return fail(method.error());
+      return run_one(**method);
+    }
+    if (!output.empty() || !format.empty()) {
+      return fail(make_error(ErrorKind::bad_usage, {}, "-o and --format are for one motion; a batch writes into a folder",
+                             "give --output-dir DIR (one JSON file per motion, or --jsonl for one JSON Lines file)"));
+    }
+    if (output_dir.empty()) {
+      return fail(make_error(ErrorKind::bad_usage, {}, "several motions need an output folder",
+                             "give --output-dir DIR"));
+    }
+    if (!method) return fail(method.error());
+    return run_batch(**method);
+  }
+
+  int run_one(const KeyposeMethod& method) const {
+    const std::string& file = files.front();
     Result<OutputFormat> chosen = choose_format(format, output);
     if (!chosen) return fail(chosen.error());
-    Result<std::unique_ptr<KeyposeMethod>> method = extraction.make();
-    if (!method) return fail(method.error());
-    Result<MotionAnalysis> analysis = load_motion(file, input, (*method)->needs_body_points());
+    Result<MotionAnalysis> analysis = load_motion(file, input, method.needs_body_points());
     if (!analysis) return fail(analysis.error());
     print_warnings(analysis->warnings);
-    Result<std::vector<Keypose>> keyposes = (*method)->extract(*analysis, {});
+    Result<std::vector<Keypose>> keyposes = method.extract(*analysis, {});
     if (!keyposes) return fail(keyposes.error());
 
-    Json report = analysis_json(*analysis);
-    Json all_settings = (*method)->settings();
-    all_settings["input"] = input.settings_json();
-    report["settings"] = all_settings;
-    report["keyposes"] = keyposes_json(*keyposes);
-
-    const std::string table = keypose_table(*analysis, *keyposes, describe(**method));
+    const Json report = extraction_report(*analysis, method, input, *keyposes);
+    const std::string table = keypose_table(*analysis, *keyposes, describe(method));
     std::string content;
     switch (*chosen) {
-      case OutputFormat::json: content = report.dump(2) + "\n"; break;
+      case OutputFormat::json: content = report.dump(2, ' ', false, Json::error_handler_t::replace) + "\n"; break;
       case OutputFormat::csv: {
         Json preamble;
         preamble["source"] = report["source"];
         preamble["frames"] = report["frames"];
         preamble["skipped_frames"] = report["skipped_frames"]["frames"].dump();
         preamble["body_points"] = report["body_points"]["convention"];
-        preamble["settings"] = all_settings;
+        preamble["settings"] = report["settings"];
         content = keyposes_csv(*keyposes, preamble);
         break;
       }
@@ -58,18 +89,53 @@ struct ExtractCommand {
     }
     return exit_ok;
   }
+
+  int run_batch(const KeyposeMethod& method) const {
+    Result<std::vector<MotionInput>> motions = collect_motion_files(files);
+    if (!motions) return fail(motions.error());
+    BatchOptions options;
+    options.output_dir = output_dir;
+    options.jsonl = jsonl;
+    options.resume = resume;
+    options.jobs = jobs;
+    options.show_progress = !quiet && ProgressBar::stderr_is_terminal();
+    options.print_warnings = !quiet;
+    Result<BatchSummary> summary = run_batch_extraction(*motions, options, input, method);
+    if (!summary) return fail(summary.error());
+    const BatchSummary& s = *summary;
+    std::string text = fmt::format("keypose: {} of {} motions written to {}", s.written, s.total,
+                                   jsonl ? (std::filesystem::path(output_dir) / jsonl_file_name).string() : output_dir);
+    if (s.skipped) text += fmt::format(", {} done before (--resume)", s.skipped);
+    text += fmt::format(" in {:.2f} s ({:.1f} MB/s)", s.seconds, s.seconds > 0 ? static_cast<double>(s.bytes) / 1e6 / s.seconds : 0.0);
+    if (s.failures.empty()) {
+      if (!quiet) std::fprintf(stderr, "%s\n", text.c_str());
+      return exit_ok;
+    }
+    text += fmt::format("; {} failed:\n", s.failures.size());
+    for (const BatchFailure& f : s.failures) text += error_text(f.error);
+    std::fputs(text.c_str(), stderr);
+    return exit_bad_input;
+  }
 };
 
 }  // namespace
 
 void add_extract_command(CLI::App& app, CommandRunner& selected) {
   auto command = std::make_shared<ExtractCommand>();
-  CLI::App* sub = app.add_subcommand("extract", "Find the keyposes of a motion (BVH, or AMC with its ASF)");
-  sub->add_option("FILE", command->file, "Motion file: .bvh, or .amc (with --asf or a CMU-named .asf beside it)")
+  CLI::App* sub = app.add_subcommand("extract", "Find the keyposes of motions (BVH, or AMC with its ASF)");
+  sub->add_option("FILE", command->files,
+                  "Motion files (.bvh, or .amc with --asf or a CMU-named .asf beside it or in the parent folder) "
+                  "or folders to search for them")
       ->required();
-  sub->add_option("-o,--output", command->output, "Write here (.json or .csv) instead of standard output");
-  sub->add_option("--format", command->format, "table, json or csv (default: from -o, else table on a terminal, json otherwise)")
+  sub->add_option("-o,--output", command->output, "One motion: write here (.json or .csv) instead of standard output");
+  sub->add_option("--format", command->format, "One motion: table, json or csv (default: from -o, else table on a terminal, json otherwise)")
       ->check(CLI::IsMember({"table", "json", "csv"}));
+  auto* dir = sub->add_option("--output-dir", command->output_dir,
+                              "Batch: write one JSON file per motion (NAME.json, mirroring the input folders) into this folder");
+  sub->add_option("-j,--jobs", command->jobs, "Batch: threads (default: one per core)")->check(CLI::PositiveNumber);
+  sub->add_flag("--jsonl", command->jsonl, "Batch: write one JSON Lines file, keyposes.jsonl, one motion per line")->needs(dir);
+  sub->add_flag("--resume", command->resume, "Batch: skip motions an earlier, interrupted run finished")->needs(dir);
+  sub->add_flag("-q,--quiet", command->quiet, "Batch: no progress bar, warnings or summary; failures are still listed");
   command->input.add_to(*sub);
   command->extraction.add_to(*sub);
   sub->callback([command, &selected] { selected = [command] { return command->run(); }; });

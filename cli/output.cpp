@@ -42,10 +42,15 @@ void print_warnings(const Warnings& warnings) {
   for (const Warning& w : warnings) std::fprintf(stderr, "%s\n", w.to_string().c_str());
 }
 
-int fail(const Error& error) {
+std::string error_text(const Error& error) {
   const std::string where = error.where.file.empty() ? std::string("keypose") : format_location(error.where);
-  std::fprintf(stderr, "%s: error: %s\n", where.c_str(), error.message.c_str());
-  if (!error.hint.empty()) std::fprintf(stderr, "  hint: %s\n", error.hint.c_str());
+  std::string out = where + ": error: " + error.message + "\n";
+  if (!error.hint.empty()) out += "  hint: " + error.hint + "\n";
+  return out;
+}
+
+int fail(const Error& error) {
+  std::fputs(error_text(error).c_str(), stderr);
   return error.kind == ErrorKind::bad_usage ? exit_bad_usage : exit_bad_input;
 }
 

@@ -25,6 +25,9 @@ enum class OutputFormat { table, json, csv };
 
 void print_warnings(const Warnings& warnings);
 
+/// "file:line:col: error: message" and, when there is one, "  hint: ..." (each line ending in a break).
+[[nodiscard]] std::string error_text(const Error& error);
+
 /// Prints the error on stderr and returns its exit code.
 int fail(const Error& error);
 

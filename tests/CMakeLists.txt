@@ -45,6 +45,7 @@ keypose_add_test_program(io_tests
 target_link_libraries(io_tests PRIVATE keypose_io keypose_readers)
 
 keypose_add_test_program(cli_tests
+  cli/batch_test.cpp
   cli/cli_test.cpp
 )
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)

@@ -1,0 +1,177 @@
+#include "batch_extraction.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+#include "extraction_report.hpp"
+#include "jsonl_journal.hpp"
+#include "keypose/io/atomic_file.hpp"
+#include "progress_bar.hpp"
+
+namespace keypose::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Temporary files an earlier run left when it was killed outright (SIGKILL skips the
+/// cleanup): ".NAME.tmp-XXXXXX", as write_file_atomically names them.
+void remove_stale_temporaries(const fs::path& folder) {
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (fs::recursive_directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const std::size_t tmp = name.rfind(".tmp-");
+    if (name.starts_with('.') && tmp != std::string::npos && tmp + 11 == name.size()) stale.push_back(it->path());
+  }
+  for (const fs::path& p : stale) fs::remove(p, ec);
+}
+
+/// The JSON of one motion, as the single-file `extract --format json` writes it (compact for JSON Lines).
+struct MotionOutcome {
+  std::string text;
+  std::uint64_t frames = 0;
+  Warnings warnings;
+};
+
+Result<MotionOutcome> extract_one(const MotionInput& motion, const InputOptions& input, const KeyposeMethod& method,
+                                  bool compact) {
+  Result<MotionAnalysis> analysis = load_motion(motion.path, input, method.needs_body_points());
+  if (!analysis) return std::move(analysis).error();
+  Result<std::vector<Keypose>> keyposes = method.extract(*analysis, {});
+  if (!keyposes) return std::move(keyposes).error();
+  const Json report = extraction_report(*analysis, method, input, *keyposes);
+  MotionOutcome out;
+  out.text = report.dump(compact ? -1 : 2, ' ', false, Json::error_handler_t::replace);
+  if (!compact) out.text += '\n';
+  out.frames = analysis->frame_count;
+  out.warnings = std::move(analysis->warnings);
+  return out;
+}
+
+}  // namespace
+
+fs::path output_path_for(const MotionInput& motion, const BatchOptions& options) {
+  return options.output_dir / (motion.relative + ".json");
+}
+
+Result<BatchSummary> run_batch_extraction(std::span<const MotionInput> motions, const BatchOptions& options,
+                                          const InputOptions& input, const KeyposeMethod& method) {
+  const auto start = std::chrono::steady_clock::now();
+  std::error_code ec;
+  fs::create_directories(options.output_dir, ec);
+  if (ec || !fs::is_directory(options.output_dir)) {
+    return make_error(ErrorKind::io, SourceLocation{options.output_dir.string(), 0, 0},
+                      "cannot create the output folder" + (ec ? ": " + ec.message() : std::string()));
+  }
+  if (!options.jsonl) {
+    std::unordered_map<std::string, const MotionInput*> owner;
+    for (const MotionInput& m : motions) {
+      const auto [it, fresh] = owner.emplace(output_path_for(m, options).lexically_normal().string(), &m);
+      if (!fresh) {
+        return make_error(ErrorKind::bad_usage, {},
+                          fmt::format("{} and {} would both be written to {}", it->second->path, m.path, it->first),
+                          "give their common folder instead of the files one by one, or use --jsonl");
+      }
+    }
+  }
+  remove_stale_temporaries(options.output_dir);
+
+  std::unique_ptr<JsonlJournal> journal;
+  if (options.jsonl) {
+    Result<std::unique_ptr<JsonlJournal>> opened = JsonlJournal::open(options.output_dir / jsonl_file_name, options.resume);
+    if (!opened) return std::move(opened).error();
+    journal = std::move(opened).value();
+  }
+
+  BatchSummary summary;
+  summary.total = motions.size();
+  std::vector<std::size_t> failed_indices;
+  std::mutex mutex;  // guards summary and failed_indices
+  ProgressBar progress(motions.size(), options.show_progress);
+  std::atomic<std::size_t> next{0};
+
+  auto work = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < motions.size();) {
+      const MotionInput& motion = motions[i];
+      const fs::path target = output_path_for(motion, options);
+      if (options.resume && (journal ? journal->done(motion.path) : fs::exists(target))) {
+        std::lock_guard lock(mutex);
+        ++summary.skipped;
+        progress.advance(false);
+        continue;
+      }
+      Status status;
+      MotionOutcome outcome;
+      try {
+        Result<MotionOutcome> result = extract_one(motion, input, method, options.jsonl);
+        if (result) {
+          outcome = std::move(result).value();
+          if (journal) {
+            status = journal->append(motion.path, outcome.text);
+          } else {
+            std::error_code dir_ec;
+            fs::create_directories(target.parent_path(), dir_ec);
+            status = write_file_atomically(target.string(), outcome.text);
+          }
+        } else {
+          status = std::move(result).error();
+        }
+      } catch (const std::exception& e) {
+        // A programming error or exhausted memory in one motion must not end the batch.
+        status = make_error(ErrorKind::io, SourceLocation{motion.path, 0, 0}, std::string("internal error: ") + e.what());
+      }
+      if (options.print_warnings && !outcome.warnings.empty()) {
+        std::string text;
+        for (const Warning& w : outcome.warnings) text += w.to_string() + "\n";
+        progress.print_above(text);
+      }
+      std::error_code size_ec;
+      const std::uintmax_t bytes = fs::file_size(motion.path, size_ec);
+      std::lock_guard lock(mutex);
+      if (!size_ec) summary.bytes += bytes;
+      if (status) {
+        ++summary.written;
+        summary.frames += outcome.frames;
+      } else {
+        summary.failures.push_back({motion.path, std::move(status).error()});
+        failed_indices.push_back(i);
+      }
+      progress.advance(!status);
+    }
+  };
+
+  const unsigned jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+  {
+    std::vector<std::jthread> workers;
+    for (unsigned t = 1; t < std::min<std::size_t>(jobs, motions.size()); ++t) workers.emplace_back(work);
+    work();
+  }
+  progress.finish();
+
+  // Failures in input order, whatever order the threads finished in.
+  std::vector<std::size_t> order(failed_indices.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return failed_indices[a] < failed_indices[b]; });
+  std::vector<BatchFailure> sorted;
+  for (std::size_t k : order) sorted.push_back(std::move(summary.failures[k]));
+  summary.failures = std::move(sorted);
+
+  if (journal) {
+    std::vector<std::string> paths;
+    paths.reserve(motions.size());
+    for (const MotionInput& m : motions) paths.push_back(m.path);
+    if (Status st = journal->finish(paths); !st) return std::move(st).error();
+  }
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace keypose::cli

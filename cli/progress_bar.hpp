@@ -1,0 +1,44 @@
+// A one-line progress bar on standard error: count, rate and time left. Drawn only when
+// standard error is a terminal; thread-safe, redrawn at most ten times a second.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <mutex>
+#include <string>
+
+namespace keypose::cli {
+
+class ProgressBar {
+ public:
+  /// `enabled` false (not a terminal, or --quiet) makes every call a no-op except print_above.
+  ProgressBar(std::size_t total, bool enabled);
+  ~ProgressBar() { finish(); }
+  ProgressBar(const ProgressBar&) = delete;
+  ProgressBar& operator=(const ProgressBar&) = delete;
+
+  /// One more item is finished (done, failed or skipped).
+  void advance(bool failed);
+  /// Prints `text` (whole lines) on standard error above the bar, whether or not the bar is shown.
+  void print_above(const std::string& text);
+  /// Clears the bar; later calls draw nothing.
+  void finish();
+
+  /// True when standard error is a terminal.
+  [[nodiscard]] static bool stderr_is_terminal();
+
+ private:
+  void draw(bool force);
+  void clear();
+
+  std::mutex mutex_;
+  const std::size_t total_;
+  bool enabled_;
+  std::size_t finished_ = 0;
+  std::size_t failed_ = 0;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point last_draw_{};
+  bool drawn_ = false;
+};
+
+}  // namespace keypose::cli
