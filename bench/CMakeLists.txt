@@ -1,1 +1,10 @@
-# Benchmark programs (added with the benchmark).
+# Benchmark programs: figures next to a baseline measured in the same run (see README,
+# "Benchmarks"). Not tests: run them by hand, on an otherwise idle machine.
+add_executable(keypose_bench
+  bench_corpus.cpp
+  bench_measure.cpp
+  keypose_bench.cpp
+  number_baseline.cpp
+)
+target_link_libraries(keypose_bench PRIVATE keypose_cli_support keypose_warnings)
+target_compile_definitions(keypose_bench PRIVATE KEYPOSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
