@@ -1,6 +1,8 @@
 #include "keypose/io/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <pthread.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -23,6 +25,12 @@ struct Slot {
   char path[path_capacity];
 };
 std::array<Slot, slot_count> slots;
+
+// A file being created is not in a slot yet. So that an interrupt on one thread cannot miss
+// a file another thread is creating, creation happens with signals blocked on its thread and
+// is counted; the cleanup first closes the door (dying), then waits for creations in flight.
+std::atomic<bool> dying{false};
+std::atomic<int> creating{0};
 
 int claim_slot(const std::string& path) {
   if (path.size() + 1 > path_capacity) return -1;
@@ -49,6 +57,11 @@ Error io_error(const std::string& path, const std::string& what) {
 }  // namespace
 
 void remove_temporary_files_now() {
+  dying.store(true);
+  while (creating.load() != 0) {
+    // Another thread is between creating its temporary file and recording it; it cannot be
+    // this thread, which has signals blocked while it does that.
+  }
   for (Slot& slot : slots) {
     if (slot.state.load() == 2) ::unlink(slot.path);
   }
@@ -58,9 +71,21 @@ Result<AtomicFileWriter> AtomicFileWriter::create(const std::string& path) {
   const std::filesystem::path target(path);
   const std::filesystem::path folder = target.parent_path().empty() ? "." : target.parent_path();
   std::string temp = (folder / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
-  const int fd = ::mkstemp(temp.data());
-  if (fd < 0) return io_error(path, "cannot create a temporary file next to the output");
-  const int slot = claim_slot(temp);
+  sigset_t all, previous;
+  sigfillset(&all);
+  pthread_sigmask(SIG_BLOCK, &all, &previous);
+  creating.fetch_add(1);
+  int fd = -1, slot = -1;
+  if (!dying.load()) {
+    fd = ::mkstemp(temp.data());
+    if (fd >= 0) slot = claim_slot(temp);
+  }
+  creating.fetch_sub(1);
+  pthread_sigmask(SIG_SETMASK, &previous, nullptr);
+  if (fd < 0) {
+    if (dying.load()) errno = EINTR;
+    return io_error(path, "cannot create a temporary file next to the output");
+  }
   ::fchmod(fd, 0644);
   return AtomicFileWriter(path, std::move(temp), fd, slot);
 }

@@ -47,13 +47,6 @@ TEST_F(AtomicFile, FailureLeavesNothing) {
   EXPECT_EQ(entries(), 0u);
 }
 
-TEST_F(AtomicFile, InterruptCleanupRemovesOnlyTemporaries) {
-  const fs::path target = dir_ / "kept.json";
-  ASSERT_TRUE(write_file_atomically(target.string(), "done").ok());
-  remove_temporary_files_now();  // nothing in flight: nothing removed
-  EXPECT_EQ(slurp(target), "done");
-}
-
 TEST_F(AtomicFile, WriterShowsNothingUntilCommitted) {
   const fs::path target = dir_ / "lines.jsonl";
   {
@@ -70,6 +63,13 @@ TEST_F(AtomicFile, WriterShowsNothingUntilCommitted) {
   ASSERT_TRUE(w->commit().ok());
   EXPECT_EQ(slurp(target), "one\ntwo\n");
   EXPECT_EQ(entries(), 1u);
+}
+
+TEST_F(AtomicFile, InterruptCleanupRemovesOnlyTemporaries) {
+  const fs::path target = dir_ / "kept.json";
+  ASSERT_TRUE(write_file_atomically(target.string(), "done").ok());
+  remove_temporary_files_now();  // nothing in flight: nothing removed (and no file can be made after it)
+  EXPECT_EQ(slurp(target), "done");
 }
 
 }  // namespace

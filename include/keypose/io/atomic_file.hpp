@@ -40,7 +40,9 @@ class AtomicFileWriter {
   int slot_ = -1;
 };
 
-/// Removes temporary files this process is writing; safe to call from a signal handler.
+/// Removes temporary files this process is writing, on every thread, and lets no new one be
+/// created (creating one fails from then on): for a process about to end. Safe to call from
+/// a signal handler.
 void remove_temporary_files_now();
 
 }  // namespace keypose
