@@ -189,16 +189,15 @@ Result<bool> AmcSource::read_frame(std::span<double> values) {
     current_order_.push_back(b);
     const Bone& bone = bones_[b];
     for (int k = 0; k < bone.count; ++k) {
-      s.skip_blanks();
-      if (s.at_line_end()) {
+      double v = 0;
+      NumberProblem p = NumberProblem::none;
+      if (!s.next_number_on_line(v, p)) {
         return s.error_here(fmt::format("bone '{}' has {} value{} in frame {}, but its dof line in the ASF lists {}",
                                         bone.name, k, k == 1 ? "" : "s", number, bone.count),
                             "is this the right ASF file for this AMC?");
       }
-      const std::string_view t = s.token();
-      double v = 0;
-      if (const NumberProblem p = parse_number(t, v); p != NumberProblem::none) {
-        return s.error_at_token(fmt::format("{} (bone '{}', frame {})", describe(p, t), bone.name, number));
+      if (p != NumberProblem::none) {
+        return s.error_at_token(fmt::format("{} (bone '{}', frame {})", describe(p, s.last_number_token()), bone.name, number));
       }
       const int channel = bone.first_channel + k;
       values[channel] = v * channel_scale_[channel];

@@ -4,9 +4,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
-#include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <system_error>
 
@@ -70,6 +71,7 @@ long long decimal_magnitude(std::string_view text) {
 
 NumberProblem parse_number(std::string_view token, double& value) {
   const char* p = token.data();
+  if (detail::parse_plain_decimal(p, p + token.size(), value) == p + token.size()) return NumberProblem::none;
   const char* const end = p + token.size();
   if (p != end && *p == '+') {
     ++p;
@@ -293,12 +295,20 @@ std::string_view TextScanner::token(bool braces) {
   return {buffer_.data() + start, pos_ - start};
 }
 
-NumberProblem TextScanner::next_number(double& value, int& line_breaks) {
+NumberProblem TextScanner::next_number_slow(double& value, int& line_breaks) {
   line_breaks = skip_space();
   const std::string_view t = token(false);
   last_number_token_ = t;
   if (t.empty()) return at_end() ? NumberProblem::end_of_input : NumberProblem::not_a_number;
   return parse_number(t, value);
+}
+
+bool TextScanner::next_number_on_line_slow(double& value, NumberProblem& problem) {
+  skip_blanks();
+  if (at_line_end()) return false;
+  int breaks = 0;
+  problem = next_number_slow(value, breaks);
+  return true;
 }
 
 std::string_view TextScanner::rest_of_line() {

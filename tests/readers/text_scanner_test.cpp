@@ -1,5 +1,10 @@
 #include "keypose/readers/text_scanner.hpp"
 
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <random>
+
 #include <gtest/gtest.h>
 
 #include "reader_test_support.hpp"
@@ -22,6 +27,42 @@ TEST(ParseNumber, AcceptsAndRefuses) {
   EXPECT_EQ(parse_number("-1.#IND", v), NumberProblem::not_finite);
   EXPECT_EQ(parse_number("-1e-999", v), NumberProblem::none);
   EXPECT_TRUE(std::signbit(v));
+}
+
+TEST(ParseNumber, GivesExactlyWhatFromCharsGives) {
+  // parse_number takes a fast path for plain decimals; it must agree bit for bit.
+  std::mt19937_64 random(42);
+  auto digits = [&](int n) {
+    std::string out;
+    for (int i = 0; i < n; ++i) out += static_cast<char>('0' + random() % 10);
+    return out;
+  };
+  for (int i = 0; i < 200000; ++i) {
+    std::string token = (random() % 2 ? "-" : "") + digits(static_cast<int>(random() % 12)) + "." +
+                        digits(static_cast<int>(random() % 25));
+    if (token == "." || token == "-.") continue;
+    if (i % 7 == 0) token.erase(token.find('.'), 1);
+    if (i % 3 == 0) token += (random() % 2 ? "e-" : "E+") + digits(1 + static_cast<int>(random() % 3));
+    double expected = 0, got = 0;
+    const auto [stop, ec] = std::from_chars(token.data(), token.data() + token.size(), expected);
+    if (ec == std::errc::result_out_of_range) continue;  // overflow and underflow have their own tests
+    ASSERT_EQ(ec, std::errc()) << token;
+    ASSERT_EQ(stop, token.data() + token.size()) << token;
+    ASSERT_EQ(parse_number(token, got), NumberProblem::none) << token;
+    ASSERT_EQ(std::memcmp(&got, &expected, sizeof got), 0) << token << " " << got << " vs " << expected;
+  }
+  double v = 1;
+  EXPECT_EQ(parse_number("-0", v), NumberProblem::none);
+  EXPECT_TRUE(std::signbit(v));
+  EXPECT_EQ(parse_number("9007199254740993", v), NumberProblem::none);  // 2^53 + 1: past the fast path
+  EXPECT_EQ(v, 9007199254740992.0);
+  EXPECT_EQ(parse_number("5.", v), NumberProblem::none);
+  EXPECT_EQ(v, 5.0);
+  EXPECT_EQ(parse_number("3.64024e-015", v), NumberProblem::none);
+  EXPECT_EQ(v, 3.64024e-15);
+  EXPECT_EQ(parse_number("1e", v), NumberProblem::not_a_number);
+  EXPECT_EQ(parse_number("1e+", v), NumberProblem::not_a_number);
+  EXPECT_EQ(parse_number("1e5.5", v), NumberProblem::glued);
 }
 
 TEST(TextScanner, LinesAndColumnsAcrossChunkBoundaries) {

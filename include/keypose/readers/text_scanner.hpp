@@ -30,6 +30,54 @@ enum class NumberProblem {
 [[nodiscard]] NumberProblem parse_number(std::string_view token, double& value);
 [[nodiscard]] std::string describe(NumberProblem problem, std::string_view token);
 
+namespace detail {
+
+/// Every 10^k with k <= 22 is a double without rounding.
+inline constexpr double exact_powers_of_ten[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                                 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+/// The common numbers of motion data, "-12.3456" or "3.64024e-015": a sign, at most 19 digits
+/// and a point, maybe an exponent. Its digits form an integer m <= 2^53 and its value is
+/// m * 10^k or m / 10^k with k <= 22, both exact doubles, so one correctly rounded operation
+/// gives exactly what from_chars gives (Clinger's fast path). Returns where the number stops,
+/// or nullptr when the text does not start with such a number (the caller then takes the
+/// full path, which also reports what is wrong). `Bounded` false is for text that ends in a
+/// byte that cannot continue a number (the scanner's NUL sentinel): `end` is then not checked.
+template <bool Bounded = true>
+inline const char* parse_plain_decimal(const char* p, const char* end, double& value) {
+  auto more = [&] { return !Bounded || p != end; };
+  const bool negative = more() && *p == '-';
+  if (more() && (*p == '-' || *p == '+')) ++p;
+  std::uint64_t mantissa = 0;
+  int digits = 0, fraction_digits = 0;
+  for (; more() && static_cast<unsigned>(*p - '0') < 10; ++p, ++digits) {
+    mantissa = mantissa * 10 + static_cast<unsigned>(*p - '0');
+  }
+  if (more() && *p == '.') {
+    for (++p; more() && static_cast<unsigned>(*p - '0') < 10; ++p, ++digits, ++fraction_digits) {
+      mantissa = mantissa * 10 + static_cast<unsigned>(*p - '0');
+    }
+  }
+  if (digits == 0 || digits > 19 || mantissa > (std::uint64_t{1} << 53)) return nullptr;
+  int exponent = -fraction_digits;
+  if (more() && (*p == 'e' || *p == 'E')) {
+    ++p;
+    const bool negative_exponent = more() && *p == '-';
+    if (more() && (*p == '-' || *p == '+')) ++p;
+    int e = 0, exponent_digits = 0;
+    for (; more() && static_cast<unsigned>(*p - '0') < 10 && exponent_digits < 4; ++p, ++exponent_digits) e = e * 10 + (*p - '0');
+    if (exponent_digits == 0 || (more() && static_cast<unsigned>(*p - '0') < 10)) return nullptr;
+    exponent += negative_exponent ? -e : e;
+  }
+  if (exponent < -22 || exponent > 22) return nullptr;
+  const double m = static_cast<double>(mantissa);
+  const double magnitude = exponent < 0 ? m / exact_powers_of_ten[-exponent] : m * exact_powers_of_ten[exponent];
+  value = negative ? -magnitude : magnitude;
+  return p;
+}
+
+}  // namespace detail
+
 class TextScanner {
  public:
   /// Opens a file. Fails with ErrorKind::io when it cannot be opened.
@@ -66,8 +114,22 @@ class TextScanner {
   std::string_view token(bool braces = false);
   /// skip_space(), then the next token parsed as a number. `line_breaks` receives the
   /// breaks skipped before it; token_location() points at the token. The hot loop of
-  /// every reader.
-  NumberProblem next_number(double& value, int& line_breaks);
+  /// every reader: plain decimals inside the buffer take an inline fast path.
+  NumberProblem next_number(double& value, int& line_breaks) {
+    if (fast_number(true, value, line_breaks)) return NumberProblem::none;
+    return next_number_slow(value, line_breaks);
+  }
+  /// skip_blanks(), then the next token on this line parsed as a number (`problem` says
+  /// what is wrong with it). Returns false, at the line break, when the line or the input
+  /// ends before another token.
+  bool next_number_on_line(double& value, NumberProblem& problem) {
+    int breaks = 0;
+    if (fast_number(false, value, breaks)) {
+      problem = NumberProblem::none;
+      return true;
+    }
+    return next_number_on_line_slow(value, problem);
+  }
   /// The token next_number() last looked at; valid until the next call.
   [[nodiscard]] std::string_view last_number_token() const { return last_number_token_; }
 
@@ -91,6 +153,46 @@ class TextScanner {
 
  private:
   TextScanner(std::string name, int fd, std::size_t chunk_bytes);
+
+  /// The fast path of next_number: white space (line breaks too when `cross_lines`), then a
+  /// plain decimal followed by white space, all inside the buffer. Returns false, having
+  /// changed nothing, for anything else.
+  bool fast_number(bool cross_lines, double& value, int& line_breaks) {
+    const char* const base = buffer_.data();
+    const char* p = base + pos_;
+    int breaks = 0;
+    const char* line_begin = nullptr;
+    for (;;) {
+      const char c = *p;
+      if (c == ' ' || c == '\t') {
+        ++p;
+      } else if (cross_lines && (c == '\n' || (c == '\r' && p[1] == '\n'))) {
+        p += c == '\n' ? 1 : 2;
+        ++breaks;
+        line_begin = p;
+      } else {
+        break;
+      }
+    }
+    const char* const start = p;
+    double v = 0;
+    p = detail::parse_plain_decimal<false>(start, base + end_, v);
+    // A NUL here is the end of the buffer: the token may go on in the next chunk.
+    if (p == nullptr || !(*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r')) return false;
+    value = v;
+    if (breaks > 0) {
+      line_ += breaks;
+      line_start_ = buffer_offset_ + static_cast<std::uint64_t>(line_begin - base);
+    }
+    token_line_ = line_;
+    token_column_ = static_cast<int>(buffer_offset_ + static_cast<std::uint64_t>(start - base) - line_start_ + 1);
+    last_number_token_ = std::string_view(start, static_cast<std::size_t>(p - start));
+    pos_ = static_cast<std::size_t>(p - base);
+    line_breaks = breaks;
+    return true;
+  }
+  NumberProblem next_number_slow(double& value, int& line_breaks);
+  bool next_number_on_line_slow(double& value, NumberProblem& problem);
 
   /// Reads more input, keeping bytes from `keep_from` on. Returns false when nothing more came.
   bool refill(std::size_t& keep_from);
