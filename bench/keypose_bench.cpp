@@ -200,9 +200,15 @@ int usage() {
 int main(int argc, char** argv) {
   try {
     std::vector<std::string> args(argv + 1, argv + argc);
-    // Child modes, for peak memory: one run and nothing else in the process.
+    // Child modes, for peak memory and for profilers (valgrind --tool=callgrind counts
+    // instructions where timing is noisy): one run and nothing else in the process.
     if (args.size() == 2 && args[0] == "--child-file") {
       run_pipeline(args[1]);
+      return 0;
+    }
+    if (args.size() == 2 && args[0] == "--child-scan") {
+      std::vector<char> buffer;
+      scan_numbers(args[1], buffer);
       return 0;
     }
     if (args.size() == 5 && args[0] == "--child-batch") {

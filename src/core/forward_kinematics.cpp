@@ -19,7 +19,7 @@ void ForwardKinematics::compile(const Skeleton& skeleton, std::span<const int> p
   const std::size_t n = skeleton.joint_count();
   angle_to_radians_ = skeleton.angle_to_radians;
   outputs_.assign(points.begin(), points.end());
-  world_rotation_.assign(n, Mat3::identity());
+  axis_rotation_.assign(n, Mat3::identity());
   world_position_.assign(n, Vec3{});
 
   // A joint's position needs the rotations of its strict ancestors only.
@@ -34,70 +34,78 @@ void ForwardKinematics::compile(const Skeleton& skeleton, std::span<const int> p
   }
 
   steps_.clear();
+  channel_refs_.clear();
   for (std::size_t j = 0; j < n; ++j) {
     if (!need_position[j]) continue;
     const Joint& joint = skeleton.joints[j];
+    const Joint* parent = joint.parent >= 0 ? &skeleton.joints[joint.parent] : nullptr;
     Step step;
     step.joint = static_cast<int>(j);
     step.parent = joint.parent;
     step.need_rotation = need_rotation[j] != 0;
     step.replace_positions = skeleton.position_mode == PositionChannelMode::replace;
-    step.offset = joint.offset;
+    step.translate_in_axis_frame = joint.translate_in_axis_frame;
+    if (joint.axis_frame) step.axis_frame = *joint.axis_frame;
+    if (parent && parent->axis_frame) {
+      step.parent_has_axis_frame = true;
+      step.parent_axis_inverse = parent->axis_frame->transposed();
+    }
+    if (step.parent_has_axis_frame || joint.axis_frame) {
+      step.has_prefix = true;
+      step.prefix = step.parent_axis_inverse * step.axis_frame;
+    }
+    std::vector<ChannelRef> positions, rotations;
     for (int c = 0; c < joint.channel_count; ++c) {
       const int index = joint.first_channel + c;
       const ChannelKind kind = skeleton.channels[index];
       if (kind == ChannelKind::ignored) continue;
-      ChannelRef ref{index, channel_axis(kind)};
-      if (is_position(kind)) {
-        step.positions.push_back(ref);
-      } else {
-        step.rotations.push_back(ref);
-      }
+      (is_position(kind) ? positions : rotations).push_back({index, channel_axis(kind)});
     }
-    if (joint.composition == RotationComposition::extrinsic) {
-      std::reverse(step.rotations.begin(), step.rotations.end());
-    }
-    if (joint.axis_frame) {
-      step.has_axis_frame = true;
-      step.axis_frame = *joint.axis_frame;
-      step.axis_frame_inverse = joint.axis_frame->transposed();
-      step.translate_in_axis_frame = joint.translate_in_axis_frame;
-    }
-    steps_.push_back(std::move(step));
+    if (joint.composition == RotationComposition::extrinsic) std::reverse(rotations.begin(), rotations.end());
+    step.first_position = static_cast<int>(channel_refs_.size());
+    step.position_count = static_cast<int>(positions.size());
+    channel_refs_.insert(channel_refs_.end(), positions.begin(), positions.end());
+    step.first_rotation = static_cast<int>(channel_refs_.size());
+    step.rotation_count = static_cast<int>(rotations.size());
+    channel_refs_.insert(channel_refs_.end(), rotations.begin(), rotations.end());
+    step.offset = joint.offset;
+    if (positions.empty() && step.parent_has_axis_frame) step.offset = step.parent_axis_inverse * joint.offset;
+    steps_.push_back(step);
   }
 }
 
 void ForwardKinematics::compute(std::span<const double> frame, std::span<double> out) {
   static const Mat3 identity = Mat3::identity();
+  const ChannelRef* const refs = channel_refs_.data();
   for (const Step& step : steps_) {
     Vec3 local = step.offset;
-    if (!step.positions.empty()) {
-      double* component[3] = {&local.x, &local.y, &local.z};
+    if (step.position_count > 0) {
+      const ChannelRef* const positions = refs + step.first_position;
       if (step.translate_in_axis_frame) {
         // Acclaim translation dofs move the bone in its axis frame.
-        Vec3 t;
-        double* t_component[3] = {&t.x, &t.y, &t.z};
-        for (const ChannelRef& ref : step.positions) {
-          *t_component[static_cast<int>(ref.axis)] = frame[ref.value_index];
-        }
-        local = local + step.axis_frame * t;
+        double t[3] = {0, 0, 0};
+        for (int k = 0; k < step.position_count; ++k) t[static_cast<int>(positions[k].axis)] = frame[positions[k].value_index];
+        local = local + step.axis_frame * Vec3{t[0], t[1], t[2]};
       } else {
-        for (const ChannelRef& ref : step.positions) {
-          double& target = *component[static_cast<int>(ref.axis)];
-          target = step.replace_positions ? frame[ref.value_index] : target + frame[ref.value_index];
+        double* component[3] = {&local.x, &local.y, &local.z};
+        for (int k = 0; k < step.position_count; ++k) {
+          double& target = *component[static_cast<int>(positions[k].axis)];
+          const double v = frame[positions[k].value_index];
+          target = step.replace_positions ? v : target + v;
         }
       }
+      if (step.parent_has_axis_frame) local = step.parent_axis_inverse * local;
     }
-    const Mat3& parent_rotation = step.parent >= 0 ? world_rotation_[step.parent] : identity;
+    const Mat3& parent_rotation = step.parent >= 0 ? axis_rotation_[step.parent] : identity;
     const Vec3 parent_position = step.parent >= 0 ? world_position_[step.parent] : Vec3{};
     world_position_[step.joint] = parent_position + parent_rotation * local;
     if (step.need_rotation) {
-      Mat3 rotation = step.has_axis_frame ? parent_rotation * step.axis_frame : parent_rotation;
-      for (const ChannelRef& ref : step.rotations) {
-        multiply_by_axis_rotation(rotation, ref.axis, frame[ref.value_index] * angle_to_radians_);
+      Mat3 rotation = step.has_prefix ? parent_rotation * step.prefix : parent_rotation;
+      const ChannelRef* const rotations = refs + step.first_rotation;
+      for (int k = 0; k < step.rotation_count; ++k) {
+        multiply_by_axis_rotation(rotation, rotations[k].axis, frame[rotations[k].value_index] * angle_to_radians_);
       }
-      if (step.has_axis_frame) rotation = rotation * step.axis_frame_inverse;
-      world_rotation_[step.joint] = rotation;
+      axis_rotation_[step.joint] = rotation;
     }
   }
   for (std::size_t i = 0; i < outputs_.size(); ++i) {
