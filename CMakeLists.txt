@@ -23,6 +23,11 @@ if(KEYPOSE_SANITIZE)
   add_link_options(-fsanitize=${KEYPOSE_SANITIZE})
 endif()
 
+if(KEYPOSE_BUILD_FUZZ)
+  # libFuzzer's coverage in every library the fuzz targets link (fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Warnings are private to our own targets.
 add_library(keypose_warnings INTERFACE)
 target_compile_options(keypose_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -51,5 +56,6 @@ if(KEYPOSE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 if(KEYPOSE_BUILD_FUZZ)
+  enable_testing()
   add_subdirectory(fuzz)
 endif()

@@ -27,11 +27,13 @@ keypose_add_test_program(reader_tests
   readers/bvh_reader_test.cpp
   readers/cmu_corpus_test.cpp
   readers/cross_format_test.cpp
+  readers/fuzz_regression_test.cpp
   readers/mapping_file_test.cpp
   readers/motion_folder_test.cpp
   readers/text_scanner_test.cpp
 )
 target_link_libraries(reader_tests PRIVATE keypose_readers)
+target_include_directories(reader_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)  # the fuzz drivers
 
 keypose_add_test_program(method_tests
   methods/method_registry_test.cpp

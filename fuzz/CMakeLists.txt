@@ -1,0 +1,18 @@
+# libFuzzer targets, one per reader, and their bounded smoke runs as tests. Needs clang:
+#   CXX=clang++ cmake -S . -B build-fuzz -DKEYPOSE_BUILD_FUZZ=ON -DKEYPOSE_SANITIZE=address,undefined
+#   cmake --build build-fuzz --target fuzz && ctest --test-dir build-fuzz -R '^fuzz\.'
+# KEYPOSE_FUZZ_SECONDS sets how long each runs (default 10; scripts/fuzz.sh runs longer).
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "KEYPOSE_BUILD_FUZZ needs clang: configure with CXX=clang++")
+endif()
+
+add_custom_target(fuzz)
+foreach(name bvh asf_amc mapping)
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE keypose_readers keypose_warnings)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  add_dependencies(fuzz fuzz_${name})
+  add_test(NAME fuzz.${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh $<TARGET_FILE:fuzz_${name}> ${name}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()

@@ -1,0 +1,109 @@
+// What each fuzz target does with one input, shared with the regression test that replays
+// fuzz/regressions/ and fuzz/seeds/ in the normal (and sanitized) test suite. Every path
+// must end in a value or an Error: a crash, a sanitizer report or a hang is a bug.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "keypose/core/forward_kinematics.hpp"
+#include "keypose/core/gv_keyposes.hpp"
+#include "keypose/core/motion_analysis.hpp"
+#include "keypose/readers/asf_amc_reader.hpp"
+#include "keypose/readers/bvh_reader.hpp"
+#include "keypose/readers/mapping_file.hpp"
+
+namespace keypose::fuzz {
+
+/// Splits an ASF/AMC input: the ASF, then this line, then the AMC.
+inline constexpr std::string_view amc_separator = "%%%AMC%%%\n";
+
+/// Frames read per input at most, so that a long motion does not slow fuzzing down.
+inline constexpr std::size_t frame_limit = 2000;
+
+/// Reads up to frame_limit frames, computing FK of every joint on each.
+inline void drain(FrameSource& source) {
+  ForwardKinematics fk(source.skeleton());
+  std::vector<double> values(source.skeleton().channel_count());
+  std::vector<double> points(3 * fk.point_count());
+  for (std::size_t f = 0; f < frame_limit; ++f) {
+    Result<bool> more = source.read_frame(values);
+    if (!more || !more.value()) break;
+    fk.compute(values, points);
+  }
+  (void)source.take_warnings();
+}
+
+/// The whole pipeline, as `keypose extract` runs it, when the skeleton maps to the 16 points.
+inline void analyse(FrameSource& source, Warnings warnings) {
+  Result<MotionAnalysis> analysis = analyze_motion(source, {}, std::move(warnings));
+  if (!analysis) return;
+  for (ExtremaSelection selection : {ExtremaSelection::both, ExtremaSelection::maxima}) {
+    (void)extract_gv_keyposes(analysis->gv, analysis->first_frame, analysis->header.frame_time, {selection, 0.05, 0.02});
+    (void)extract_gv_keyposes(analysis->gv, analysis->first_frame, analysis->header.frame_time,
+                              GvKeyposeSettings::literal(selection));
+  }
+}
+
+inline void run_bvh(std::string_view text) {
+  for (const bool keep_complete : {false, true}) {
+    BvhOptions options;
+    options.keep_complete_frames = keep_complete;
+    if (keep_complete) options.fps = 30;
+    Result<std::unique_ptr<FrameSource>> source = open_bvh(TextScanner::from_memory(text, "fuzz.bvh"), options);
+    if (!source) continue;
+    drain(**source);
+  }
+  if (text.size() > 100000) return;  // whole motions only for inputs of reasonable size
+  Result<std::unique_ptr<FrameSource>> source = open_bvh(TextScanner::from_memory(text, "fuzz.bvh"), {});
+  if (source) analyse(**source, {});
+}
+
+inline void run_asf_amc(std::string_view input) {
+  const std::size_t split = input.find(amc_separator);
+  const std::string_view asf_text = input.substr(0, split);
+  Warnings warnings;
+  Result<AsfSkeleton> asf = read_asf(TextScanner::from_memory(asf_text, "fuzz.asf"), warnings);
+  if (!asf || split == std::string_view::npos) return;
+  const std::string_view amc_text = input.substr(split + amc_separator.size());
+  Result<std::unique_ptr<FrameSource>> source = open_amc(TextScanner::from_memory(amc_text, "fuzz.amc"), *asf);
+  if (source) drain(**source);
+  source = open_amc(TextScanner::from_memory(amc_text, "fuzz.amc"), *asf);
+  if (source) analyse(**source, std::move(warnings));
+}
+
+/// A small humanoid to apply parsed mappings to.
+inline const Skeleton& mapping_skeleton() {
+  static const Skeleton skeleton = [] {
+    std::string text = "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n";
+    const char* spine[] = {"Spine", "Neck", "Head"};
+    for (const char* j : spine) text += std::string("JOINT ") + j + "\n{\nOFFSET 0 1 0\nCHANNELS 1 Xrotation\n";
+    text += "End Site\n{\nOFFSET 0 1 0\n}\n}\n}\n}\n";
+    for (const char* side : {"Left", "Right"}) {
+      const std::string s(side);
+      text += "JOINT " + s + "Arm\n{\nOFFSET 1 3 0\nCHANNELS 1 Xrotation\nJOINT " + s + "ForeArm\n{\nOFFSET 1 0 0\n" +
+              "CHANNELS 1 Xrotation\nJOINT " + s + "Hand\n{\nOFFSET 1 0 0\nCHANNELS 1 Xrotation\nJOINT " + s +
+              "HandIndex1\n{\nOFFSET 1 0 0\nCHANNELS 1 Xrotation\nEnd Site\n{\nOFFSET 1 0 0\n}\n}\n}\n}\n}\n";
+      text += "JOINT " + s + "UpLeg\n{\nOFFSET 1 0 0\nCHANNELS 1 Xrotation\nJOINT " + s + "Leg\n{\nOFFSET 0 -2 0\n" +
+              "CHANNELS 1 Xrotation\nJOINT " + s + "Foot\n{\nOFFSET 0 -2 0\nCHANNELS 1 Xrotation\nJOINT " + s +
+              "ToeBase\n{\nOFFSET 0 0 1\nCHANNELS 1 Xrotation\nEnd Site\n{\nOFFSET 0 0 1\n}\n}\n}\n}\n}\n";
+    }
+    text += "}\nMOTION\nFrames: 0\nFrame Time: 0.01\n";
+    Result<std::unique_ptr<FrameSource>> source = open_bvh(TextScanner::from_memory(text, "humanoid.bvh"), {});
+    return source ? (*source)->skeleton() : Skeleton{};
+  }();
+  return skeleton;
+}
+
+inline void run_mapping(std::string_view text) {
+  Result<std::vector<MappingOverride>> mapping = parse_mapping(text, "fuzz.json");
+  if (!mapping) return;
+  for (MissingPointPolicy policy : {MissingPointPolicy::substitute, MissingPointPolicy::drop, MissingPointPolicy::fail}) {
+    Warnings warnings;
+    (void)map_body_points(mapping_skeleton(), *mapping, policy, "humanoid.bvh", warnings);
+  }
+}
+
+}  // namespace keypose::fuzz
