@@ -18,6 +18,7 @@ keypose_add_test_program(core_tests
   core/generalized_variance_test.cpp
   core/gv_keyposes_test.cpp
   core/rest_pose_test.cpp
+  core/sin_cos_degrees_test.cpp
   core/smoothing_test.cpp
 )
 target_link_libraries(core_tests PRIVATE keypose_core)

@@ -1,7 +1,10 @@
 #include "keypose/core/forward_kinematics.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
+
+#include "keypose/core/sin_cos_degrees.hpp"
 
 namespace keypose {
 
@@ -18,6 +21,7 @@ ForwardKinematics::ForwardKinematics(const Skeleton& skeleton, std::span<const i
 void ForwardKinematics::compile(const Skeleton& skeleton, std::span<const int> points) {
   const std::size_t n = skeleton.joint_count();
   angle_to_radians_ = skeleton.angle_to_radians;
+  angles_in_degrees_ = skeleton.angle_to_radians == degrees_to_radians;
   outputs_.assign(points.begin(), points.end());
   axis_rotation_.assign(n, Mat3::identity());
   world_position_.assign(n, Vec3{});
@@ -103,7 +107,15 @@ void ForwardKinematics::compute(std::span<const double> frame, std::span<double>
       Mat3 rotation = step.has_prefix ? parent_rotation * step.prefix : parent_rotation;
       const ChannelRef* const rotations = refs + step.first_rotation;
       for (int k = 0; k < step.rotation_count; ++k) {
-        multiply_by_axis_rotation(rotation, rotations[k].axis, frame[rotations[k].value_index] * angle_to_radians_);
+        const double angle = frame[rotations[k].value_index];
+        double s, c;
+        if (angles_in_degrees_) {
+          sin_cos_degrees(angle, s, c);
+        } else {
+          s = std::sin(angle * angle_to_radians_);
+          c = std::cos(angle * angle_to_radians_);
+        }
+        multiply_by_axis_rotation(rotation, rotations[k].axis, c, s);
       }
       axis_rotation_[step.joint] = rotation;
     }

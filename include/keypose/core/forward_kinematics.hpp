@@ -59,6 +59,7 @@ class ForwardKinematics {
   std::vector<Mat3> axis_rotation_;   ///< U of each joint (see Step), indexed by joint.
   std::vector<Vec3> world_position_;  ///< Indexed by joint.
   double angle_to_radians_ = 1;
+  bool angles_in_degrees_ = false;  ///< Then sin_cos_degrees, exact in its range reduction.
 };
 
 /// frames x joints x 3 world positions of every joint of every frame, one contiguous buffer.

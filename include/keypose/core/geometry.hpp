@@ -68,11 +68,9 @@ inline Mat3 axis_rotation(Axis axis, double radians) {
   return r;
 }
 
-/// a * axis_rotation(axis, radians), without building the second matrix:
-/// only two columns of `a` change.
-inline void multiply_by_axis_rotation(Mat3& a, Axis axis, double radians) {
-  const double c = std::cos(radians);
-  const double s = std::sin(radians);
+/// a * axis_rotation(axis, angle) for an angle given by its cosine and sine, without
+/// building the second matrix: only two columns of `a` change.
+inline void multiply_by_axis_rotation(Mat3& a, Axis axis, double c, double s) {
   // Columns (p, q) mix: the rotation about x mixes columns y and z, and so on.
   const int p = axis == Axis::x ? 1 : (axis == Axis::y ? 2 : 0);
   const int q = axis == Axis::x ? 2 : (axis == Axis::y ? 0 : 1);
@@ -82,6 +80,11 @@ inline void multiply_by_axis_rotation(Mat3& a, Axis axis, double radians) {
     a.m[3 * row + p] = ap * c + aq * s;
     a.m[3 * row + q] = aq * c - ap * s;
   }
+}
+
+/// a * axis_rotation(axis, radians).
+inline void multiply_by_axis_rotation(Mat3& a, Axis axis, double radians) {
+  multiply_by_axis_rotation(a, axis, std::cos(radians), std::sin(radians));
 }
 
 inline constexpr double degrees_to_radians = std::numbers::pi / 180.0;
