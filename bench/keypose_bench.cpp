@@ -158,6 +158,8 @@ void batch_benchmark(const Settings& s) {
     for (std::size_t k = 0; k < configs.size(); ++k) {
       Config& c = configs[(k + static_cast<std::size_t>(r)) % configs.size()];  // rotate the order every round
       if (s.cold) evict_folder_from_page_cache(folder);
+      // Into an empty folder, as a first run writes: replacing files costs ext4 a flush each (auto_da_alloc).
+      fs::remove_all(s.work / "out");
       c.seconds.push_back(time_seconds([&] {
         if (c.pipeline) {
           run_batch(motions, c.jobs, s.work / "out");
@@ -169,7 +171,8 @@ void batch_benchmark(const Settings& s) {
   }
   std::printf("\nbatch: %zu files, %.1f MB, %.0f frames; %d interleaved runs each, median; page cache %s\n", motions.size(), mb,
               frames, s.repeats, s.cold ? "COLD (files dropped before every run)" : "WARM (files read just before)");
-  std::printf("the pipeline writes one JSON file per motion (atomically, with fsync), as `keypose extract DIR --output-dir OUT`\n");
+  std::printf("the pipeline writes one JSON file per motion into an empty folder (atomically, one syncfs at the end),\n"
+              "as `keypose extract DIR --output-dir OUT` does\n");
   std::printf("%-22s %8s %8s %11s %9s\n", "run", "seconds", "MB/s", "frames/s", "files/s");
   std::vector<double> m;
   for (const Config& c : configs) {

@@ -34,6 +34,15 @@ void remove_stale_temporaries(const fs::path& folder) {
   for (const fs::path& p : stale) fs::remove(p, ec);
 }
 
+/// An output of an earlier run. Written atomically, it is whole when it exists, unless the
+/// machine lost power before the data reached the disk (flushes are deferred): then it can
+/// be empty.
+bool is_finished_output(const fs::path& path) {
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  return !ec && size > 0;
+}
+
 /// The JSON of one motion, as the single-file `extract --format json` writes it (compact for JSON Lines).
 struct MotionOutcome {
   std::string text;
@@ -102,7 +111,7 @@ Result<BatchSummary> run_batch_extraction(std::span<const MotionInput> motions, 
     for (std::size_t i; (i = next.fetch_add(1)) < motions.size();) {
       const MotionInput& motion = motions[i];
       const fs::path target = output_path_for(motion, options);
-      if (options.resume && (journal ? journal->done(motion.path) : fs::exists(target))) {
+      if (options.resume && (journal ? journal->done(motion.path) : is_finished_output(target))) {
         std::lock_guard lock(mutex);
         ++summary.skipped;
         progress.advance(false);
@@ -119,7 +128,9 @@ Result<BatchSummary> run_batch_extraction(std::span<const MotionInput> motions, 
           } else {
             std::error_code dir_ec;
             fs::create_directories(target.parent_path(), dir_ec);
-            status = write_file_atomically(target.string(), outcome.text);
+            // One fsync per file would cost more than the extraction of a small motion; the
+            // whole folder is flushed once at the end instead.
+            status = write_file_atomically(target.string(), outcome.text, Durability::deferred);
           }
         } else {
           status = std::move(result).error();
@@ -164,7 +175,9 @@ Result<BatchSummary> run_batch_extraction(std::span<const MotionInput> motions, 
   for (std::size_t k : order) sorted.push_back(std::move(summary.failures[k]));
   summary.failures = std::move(sorted);
 
-  if (journal) {
+  if (!journal) {
+    if (Status st = flush_file_system(options.output_dir.string()); !st) return std::move(st).error();
+  } else {
     std::vector<std::string> paths;
     paths.reserve(motions.size());
     for (const MotionInput& m : motions) paths.push_back(m.path);

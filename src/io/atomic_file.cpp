@@ -122,8 +122,8 @@ Status AtomicFileWriter::append(std::string_view data) {
   return {};
 }
 
-Status AtomicFileWriter::commit() {
-  if (::fsync(fd_) != 0) {
+Status AtomicFileWriter::commit(Durability durability) {
+  if (durability == Durability::flushed && ::fsync(fd_) != 0) {
     Error e = io_error(path_, "cannot flush the output to disk");
     discard();
     return e;
@@ -145,11 +145,20 @@ Status AtomicFileWriter::commit() {
   return {};
 }
 
-Status write_file_atomically(const std::string& path, std::string_view content) {
+Status write_file_atomically(const std::string& path, std::string_view content, Durability durability) {
   Result<AtomicFileWriter> writer = AtomicFileWriter::create(path);
   if (!writer) return std::move(writer).error();
   if (Status st = writer->append(content); !st) return st;
-  return writer->commit();
+  return writer->commit(durability);
+}
+
+Status flush_file_system(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return io_error(path, "cannot open the output folder to flush it");
+  const int result = ::syncfs(fd);
+  ::close(fd);
+  if (result != 0) return io_error(path, "cannot flush the outputs to disk");
+  return {};
 }
 
 }  // namespace keypose

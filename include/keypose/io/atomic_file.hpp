@@ -10,9 +10,21 @@
 
 namespace keypose {
 
+/// When the data reaches the disk. Either way the file appears whole or not at all to every
+/// reader, and an interrupted or killed process leaves no half-written file; `deferred` only
+/// gives up surviving a power loss until the caller calls flush_file_system().
+enum class Durability {
+  flushed,   ///< fsync before the rename. One disk round trip per file.
+  deferred,  ///< No fsync: for many files, made durable together by flush_file_system().
+};
+
 /// Writes `content` to `path` atomically. On failure nothing is left behind and the
 /// previous file, if any, is untouched.
-[[nodiscard]] Status write_file_atomically(const std::string& path, std::string_view content);
+[[nodiscard]] Status write_file_atomically(const std::string& path, std::string_view content,
+                                           Durability durability = Durability::flushed);
+
+/// Flushes everything written to the file system that holds `path` (syncfs).
+[[nodiscard]] Status flush_file_system(const std::string& path);
 
 /// The same for content produced in pieces (so it need not be held in memory at once):
 /// append() goes to the temporary file, commit() flushes and renames it over `path`.
@@ -27,7 +39,7 @@ class AtomicFileWriter {
   ~AtomicFileWriter();
 
   [[nodiscard]] Status append(std::string_view data);
-  [[nodiscard]] Status commit();
+  [[nodiscard]] Status commit(Durability durability = Durability::flushed);
 
  private:
   AtomicFileWriter(std::string path, std::string temp, int fd, int slot)
