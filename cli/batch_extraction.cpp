@@ -51,8 +51,8 @@ struct MotionOutcome {
 };
 
 Result<MotionOutcome> extract_one(const MotionInput& motion, const InputOptions& input, const KeyposeMethod& method,
-                                  bool compact) {
-  Result<MotionAnalysis> analysis = load_motion(motion.path, input, method.needs_body_points());
+                                  bool compact, AsfCache& asf_cache) {
+  Result<MotionAnalysis> analysis = load_motion(motion.path, input, method.needs_body_points(), &asf_cache);
   if (!analysis) return std::move(analysis).error();
   Result<std::vector<Keypose>> keyposes = method.extract(*analysis, {});
   if (!keyposes) return std::move(keyposes).error();
@@ -106,6 +106,7 @@ Result<BatchSummary> run_batch_extraction(std::span<const MotionInput> motions, 
   std::mutex mutex;  // guards summary and failed_indices
   ProgressBar progress(motions.size(), options.show_progress);
   std::atomic<std::size_t> next{0};
+  AsfCache asf_cache;
 
   auto work = [&] {
     for (std::size_t i; (i = next.fetch_add(1)) < motions.size();) {
@@ -120,7 +121,7 @@ Result<BatchSummary> run_batch_extraction(std::span<const MotionInput> motions, 
       Status status;
       MotionOutcome outcome;
       try {
-        Result<MotionOutcome> result = extract_one(motion, input, method, options.jsonl);
+        Result<MotionOutcome> result = extract_one(motion, input, method, options.jsonl, asf_cache);
         if (result) {
           outcome = std::move(result).value();
           if (journal) {

@@ -37,8 +37,10 @@ Json InputOptions::settings_json() const {
   return s;
 }
 
-Result<MotionAnalysis> load_motion(const std::string& path, const InputOptions& options, bool keep_body_points) {
+Result<MotionAnalysis> load_motion(const std::string& path, const InputOptions& options, bool keep_body_points,
+                                   AsfCache* asf_cache) {
   MotionOpenOptions open;
+  open.asf_cache = asf_cache;
   open.asf = options.asf;
   open.fps = options.fps;
   open.bvh.position_mode =

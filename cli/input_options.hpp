@@ -29,8 +29,9 @@ struct InputOptions {
   [[nodiscard]] Json settings_json() const;
 };
 
-/// Opens and analyses `path` with the options. keep_body_points as the command needs.
+/// Opens and analyses `path` with the options. keep_body_points as the command needs;
+/// `asf_cache` shares ASF skeletons between the motions of a batch.
 [[nodiscard]] Result<MotionAnalysis> load_motion(const std::string& path, const InputOptions& options,
-                                                 bool keep_body_points);
+                                                 bool keep_body_points, AsfCache* asf_cache = nullptr);
 
 }  // namespace keypose::cli

@@ -21,6 +21,7 @@ target_link_libraries(keypose_core PRIVATE keypose_warnings)
 
 add_library(keypose_readers
   readers/amc_reader.cpp
+  readers/asf_cache.cpp
   readers/asf_reader.cpp
   readers/bvh_reader.cpp
   readers/frame_rate.cpp

@@ -25,6 +25,7 @@ target_link_libraries(core_tests PRIVATE keypose_core)
 
 keypose_add_test_program(reader_tests
   readers/asf_amc_reader_test.cpp
+  readers/asf_cache_test.cpp
   readers/bvh_reader_test.cpp
   readers/cmu_corpus_test.cpp
   readers/cross_format_test.cpp

@@ -91,7 +91,7 @@ Result<std::unique_ptr<FrameSource>> open_motion(const std::string& path, const 
         }
         asf = *found;
       }
-      Result<AsfSkeleton> skeleton = read_asf(asf, warnings);
+      Result<AsfSkeleton> skeleton = options.asf_cache ? options.asf_cache->read(asf, warnings) : read_asf(asf, warnings);
       if (!skeleton) return std::move(skeleton).error();
       AmcOptions amc = options.amc;
       if (options.fps) amc.fps = options.fps;

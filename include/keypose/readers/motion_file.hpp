@@ -7,6 +7,7 @@
 
 #include "keypose/core/frame_source.hpp"
 #include "keypose/readers/asf_amc_reader.hpp"
+#include "keypose/readers/asf_cache.hpp"
 #include "keypose/readers/bvh_reader.hpp"
 
 namespace keypose {
@@ -28,6 +29,8 @@ struct MotionOpenOptions {
   std::string asf;  ///< Skeleton for an AMC; found by CMU naming when empty.
   /// Frame rate for any format (--fps); copied into bvh/amc by open_motion.
   std::optional<double> fps;
+  /// Where a batch keeps the ASF files it has read; null reads each ASF anew.
+  AsfCache* asf_cache = nullptr;
 };
 
 /// Opens `path` as a frame source. Warnings from the ASF go to `warnings`; the motion's own

@@ -1,0 +1,28 @@
+// ASF skeletons read once per batch: the AMC files of one CMU subject share its ASF, and
+// parsing it again for each would cost a batch of short motions about a tenth of its time.
+#pragma once
+
+#include <map>
+#include <mutex>
+#include <string>
+
+#include "keypose/readers/asf_amc_reader.hpp"
+
+namespace keypose {
+
+/// Thread-safe. Keyed by the path as given; a file that changes during the batch is not re-read.
+class AsfCache {
+ public:
+  /// read_asf(path, warnings) the first time; a copy of that result (and its warnings) after.
+  [[nodiscard]] Result<AsfSkeleton> read(const std::string& path, Warnings& warnings);
+
+ private:
+  struct Entry {
+    Result<AsfSkeleton> skeleton;
+    Warnings warnings;
+  };
+  std::mutex mutex_;
+  std::map<std::string, Entry> entries_;
+};
+
+}  // namespace keypose
