@@ -37,17 +37,21 @@ Json InputOptions::settings_json() const {
   return s;
 }
 
-Result<MotionAnalysis> load_motion(const std::string& path, const InputOptions& options, bool keep_body_points,
-                                   AsfCache* asf_cache) {
+MotionOpenOptions motion_open_options(const InputOptions& options) {
   MotionOpenOptions open;
-  open.asf_cache = asf_cache;
   open.asf = options.asf;
   open.fps = options.fps;
   open.bvh.position_mode =
       options.position_channels == "add" ? PositionChannelMode::add : PositionChannelMode::replace;
   open.bvh.root = options.root;
   open.bvh.keep_complete_frames = options.keep_complete_frames;
+  return open;
+}
 
+Result<MotionAnalysis> load_motion(const std::string& path, const InputOptions& options, bool keep_body_points,
+                                   AsfCache* asf_cache) {
+  MotionOpenOptions open = motion_open_options(options);
+  open.asf_cache = asf_cache;
   AnalysisOptions analysis;
   analysis.keep_body_points = keep_body_points;
   analysis.skip_frames = options.skip_frames;

@@ -29,6 +29,9 @@ struct InputOptions {
   [[nodiscard]] Json settings_json() const;
 };
 
+/// The reading options the flags describe (for commands that open the file themselves).
+[[nodiscard]] MotionOpenOptions motion_open_options(const InputOptions& options);
+
 /// Opens and analyses `path` with the options. keep_body_points as the command needs;
 /// `asf_cache` shares ASF skeletons between the motions of a batch.
 [[nodiscard]] Result<MotionAnalysis> load_motion(const std::string& path, const InputOptions& options,

@@ -42,16 +42,58 @@ add_library(keypose::io ALIAS keypose_io)
 target_link_libraries(keypose_io PUBLIC keypose_core nlohmann_json::nlohmann_json PRIVATE keypose_warnings)
 
 add_library(keypose_methods
+  methods/body_axes.cpp
+  methods/convex_hull.cpp
+  methods/curve_simplification_method.cpp
   methods/gv_method.cpp
+  methods/kinesphere_method.cpp
   methods/method_parameters.cpp
   methods/method_registry.cpp
+  methods/pose_trajectory.cpp
+  methods/salient_poses_method.cpp
+  methods/sequential_clustering_method.cpp
+  methods/uniform_method.cpp
 )
 add_library(keypose::methods ALIAS keypose_methods)
-target_link_libraries(keypose_methods PUBLIC keypose_core nlohmann_json::nlohmann_json PRIVATE keypose_warnings)
+target_link_libraries(keypose_methods PUBLIC keypose_core nlohmann_json::nlohmann_json
+                                      PRIVATE keypose_warnings Qhull::qhull_r)
 
 add_library(keypose_evaluation
+  evaluation/baseball_pitch_labels.cpp
+  evaluation/category_summary.cpp
+  evaluation/charleston_labels.cpp
+  evaluation/dataset_evaluation.cpp
+  evaluation/dataset_manifest.cpp
+  evaluation/f_measure.cpp
+  evaluation/gait_events.cpp
   evaluation/ground_truth.cpp
+  evaluation/heel_strike_labels.cpp
+  evaluation/kinematic_signals.cpp
+  evaluation/keypose_matching.cpp
+  evaluation/labelling_motion.cpp
+  evaluation/labelling_rules.cpp
+  evaluation/match_tolerance.cpp
+  evaluation/soccer_kick_labels.cpp
 )
 add_library(keypose::evaluation ALIAS keypose_evaluation)
 target_link_libraries(keypose_evaluation PUBLIC keypose_methods keypose_readers
                                          PRIVATE keypose_warnings nlohmann_json::nlohmann_json)
+
+if(KEYPOSE_BUILD_RENDER)
+  # Pictures with cairo (PNG and SVG). Takes plain data, so it needs only the core
+  # (and io for atomic writes).
+  add_library(keypose_render
+    render/axis_ticks.cpp
+    render/camera.cpp
+    render/canvas.cpp
+    render/contact_sheet.cpp
+    render/curve_plot.cpp
+    render/f_measure_chart.cpp
+    render/image_format.cpp
+    render/markers.cpp
+    render/stick_figure.cpp
+    render/text.cpp
+  )
+  add_library(keypose::render ALIAS keypose_render)
+  target_link_libraries(keypose_render PUBLIC keypose_core PRIVATE keypose_io keypose_warnings PkgConfig::CAIRO fmt::fmt)
+endif()

@@ -38,9 +38,18 @@ target_link_libraries(reader_tests PRIVATE keypose_readers)
 target_include_directories(reader_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)  # the fuzz drivers
 
 keypose_add_test_program(method_tests
+  methods/body_axes_test.cpp
+  methods/convex_hull_test.cpp
+  methods/curve_simplification_method_test.cpp
+  methods/kinesphere_method_test.cpp
   methods/method_registry_test.cpp
+  methods/pose_trajectory_test.cpp
+  methods/salient_poses_method_test.cpp
+  methods/sample_methods_test.cpp
+  methods/sequential_clustering_method_test.cpp
+  methods/uniform_method_test.cpp
 )
-target_link_libraries(method_tests PRIVATE keypose_methods)
+target_link_libraries(method_tests PRIVATE keypose_methods keypose_readers)
 
 keypose_add_test_program(io_tests
   io/analysis_json_test.cpp
@@ -48,9 +57,42 @@ keypose_add_test_program(io_tests
 )
 target_link_libraries(io_tests PRIVATE keypose_io keypose_readers)
 
+keypose_add_test_program(evaluation_tests
+  evaluation/category_summary_test.cpp
+  evaluation/dataset_manifest_test.cpp
+  evaluation/f_measure_test.cpp
+  evaluation/gait_events_test.cpp
+  evaluation/keypose_matching_test.cpp
+  evaluation/labelling_rules_test.cpp
+  evaluation/match_tolerance_test.cpp
+)
+target_link_libraries(evaluation_tests PRIVATE keypose_evaluation)
+
 keypose_add_test_program(cli_tests
   cli/batch_test.cpp
   cli/cli_test.cpp
 )
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests keypose)
+
+if(KEYPOSE_BUILD_RENDER)
+  find_package(pugixml REQUIRED)
+  keypose_add_test_program(render_tests
+    render/axis_ticks_test.cpp
+    render/camera_test.cpp
+    render/contact_sheet_test.cpp
+    render/curve_plot_test.cpp
+    render/f_measure_chart_test.cpp
+    render/stick_figure_test.cpp
+    render/lsan_suppressions.cpp
+  )
+  target_link_libraries(render_tests PRIVATE keypose_render PkgConfig::CAIRO pugixml::pugixml)
+
+  keypose_add_test_program(render_cli_tests
+    cli/render_cli_test.cpp
+    render/lsan_suppressions.cpp
+  )
+  target_link_libraries(render_cli_tests PRIVATE keypose_render PkgConfig::CAIRO pugixml::pugixml
+                                                 nlohmann_json::nlohmann_json)
+  add_dependencies(render_cli_tests keypose)
+endif()

@@ -96,7 +96,7 @@ TEST_F(Cli, ExtractJsonHoldsEverythingDocumented) {
   EXPECT_EQ(j["source"]["file"], sample);
   EXPECT_EQ(j["source"]["format"], "asf/amc");
   EXPECT_EQ(j["frames"]["count"], 316);
-  EXPECT_EQ(j["frames"]["frame_rate_source"], "default (AMC has no rate; CMU records at 120 fps)");
+  EXPECT_EQ(j["frames"]["frame_rate_source"], "AMC default, CMU's 120 fps");
   EXPECT_EQ(j["settings"]["mode"], "max");
   EXPECT_EQ(j["settings"]["literal"], false);
   EXPECT_EQ(j["settings"]["input"]["rest_pose"], "detect and skip");
@@ -163,6 +163,24 @@ TEST_F(Cli, AmcWithoutItsSkeletonIsAUsageError) {
   EXPECT_NE(r.err.find("--asf"), std::string::npos);
 }
 
+TEST_F(Cli, MappingFileOverridesAndIsChecked) {
+  const std::string mapping = write("map.json", "{\n  \"neck\": \"upperneck\",\n  \"left_toe\": null\n}\n");
+  CliRun r = run("extract '" + sample + "' --format json --mapping '" + mapping + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["body_points"]["count"], 15);
+  EXPECT_EQ(j["body_points"]["mapping"][1]["joint"], "upperneck");
+  EXPECT_EQ(j["body_points"]["mapping"][1]["source"], "mapping file");
+  EXPECT_EQ(j["body_points"]["mapping"][14]["source"], "dropped");
+  EXPECT_EQ(j["settings"]["input"]["mapping_file"], mapping);
+
+  const std::string wrong = write("wrong.json", "{\n  \"neck\": \"Neck\"\n}\n");
+  CliRun bad = run("extract '" + sample + "' --mapping '" + wrong + "'");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_EQ(bad.err.rfind(wrong + ":2:3: error: the mapping names joint 'Neck'", 0), 0u) << bad.err;
+  EXPECT_NE(bad.err.find("lowerneck"), std::string::npos);  // the hint lists the joints
+}
+
 TEST_F(Cli, CurveHasOneRowPerFrame) {
   CliRun r = run("curve '" + sample + "' --points");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -184,7 +202,7 @@ TEST_F(Cli, CurveHasOneRowPerFrame) {
 TEST_F(Cli, InfoSummarises) {
   CliRun r = run("info '" + sample + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* part : {"316 at 120 fps", "CMU ASF", "lhumerus", "body points", "left_toe", "ltoes"}) {
+  for (const char* part : {"316, 2.633 s at 120 fps", "CMU ASF", "lhumerus", "body points", "left_toe", "ltoes"}) {
     EXPECT_NE(r.out.find(part), std::string::npos) << part;
   }
   CliRun json = run("info '" + sample + "' --format json");
@@ -199,6 +217,89 @@ TEST_F(Cli, WarningsGoToStderrAndIntoTheJson) {
   CliRun r = run("info '" + bvh + "'");
   EXPECT_EQ(r.exit_code, 1);  // one joint: not a humanoid
   EXPECT_NE(r.err.find("cannot map this skeleton"), std::string::npos);
+}
+
+// keypose label and keypose eval (issue #3).
+
+TEST_F(Cli, LabelWritesAGroundTruthFileThatEvalScores) {
+  CliRun l = run("label walk '" + sample + "' -o gt.json");
+  ASSERT_EQ(l.exit_code, 0) << l.err;
+  const nlohmann::json gt = nlohmann::json::parse(slurp(dir_ / "gt.json"));
+  EXPECT_EQ(gt["format"], "keypose-groundtruth");
+  EXPECT_EQ(gt["trial"], "07_01");
+  EXPECT_EQ(gt["keyposes"].size(), 5u);  // the bundled sample is CMU 07_01
+  EXPECT_NE(gt["frame_indexing"].get<std::string>().find("no leading T-pose"), std::string::npos);
+
+  write("m.json", R"({"format": "keypose-dataset", "version": 1, "trials": [{"trial": "07_01", "category": "walk",
+    "motion_file": ")" + sample + R"(", "ground_truth": "gt.json", "fps": 120}]})");
+  CliRun e = run("eval m.json -o r.json -o r.csv --with-literal");
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  const nlohmann::json r = nlohmann::json::parse(slurp(dir_ / "r.json"));
+  ASSERT_EQ(r["settings"].size(), 6u);
+  EXPECT_EQ(r["settings"][3]["spec"], "gv:mode=min,literal=true");
+  const nlohmann::json& results = r["trials"][0]["results"];
+  for (const auto& x : results) {
+    EXPECT_GE(x["f_measure"].get<double>(), 0.0);
+    EXPECT_LE(x["f_measure"].get<double>(), 1.0);
+    EXPECT_EQ(x["truths"], 5);
+    EXPECT_EQ(x["matches"].size(), x["matched"].get<std::size_t>());
+  }
+  // The mean of the category means of one category is that category's mean, which is the trial's F.
+  EXPECT_DOUBLE_EQ(r["summary"]["mean_of_category_means"][1].get<double>(), results[1]["f_measure"].get<double>());
+  const std::string csv = slurp(dir_ / "r.csv");
+  EXPECT_NE(csv.find("row,trial,category,setting,label,extracted,truths,matched,precision,recall,f_measure"), std::string::npos);
+  EXPECT_NE(csv.find("overall,,,\"gv:mode=max\""), std::string::npos);
+
+  CliRun table = run("eval m.json --format table --setting gv:mode=max --interval local");
+  ASSERT_EQ(table.exit_code, 0) << table.err;
+  for (const char* part : {"Keypose pattern", "Precision", "Recall", "F-measure", "mean of category means", "nearest neighbouring"}) {
+    EXPECT_NE(table.out.find(part), std::string::npos) << part;
+  }
+}
+
+TEST_F(Cli, EvalRefusesBadManifestsWithALocation) {
+  write("bad.json", "{\"format\": \"keypose-dataset\",\n  \"trials\": [,]}");
+  CliRun r = run("eval bad.json -o out.json");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("bad.json:2:14: error:"), std::string::npos) << r.err;
+  write("missing.json", R"({"format": "keypose-dataset", "trials": [
+  {"trial": "x", "category": "walk", "motion_file": "nowhere/x.amc", "ground_truth": "x.json"}]})");
+  CliRun m = run("eval missing.json -o out.json");
+  EXPECT_EQ(m.exit_code, 1);
+  EXPECT_NE(m.err.find("missing.json:2:4: error: trial x: file not found"), std::string::npos) << m.err;
+  EXPECT_NE(m.err.find("../shared/data/cmu"), std::string::npos) << "the hint says where the CMU files belong";
+  for (const std::string& f : files()) EXPECT_NE(f, "out.json") << "no partial output";
+}
+
+TEST_F(Cli, EvalAndLabelUsageErrors) {
+  write("m.json", R"({"format": "keypose-dataset", "trials": [{"trial": "x", "category": "c", "motion_file": "x", "ground_truth": "g"}]})");
+  EXPECT_EQ(run("eval m.json --setting nosuch:mode=max").exit_code, 2);
+  EXPECT_EQ(run("eval m.json --setting gv:mode=sideways").exit_code, 2);
+  EXPECT_EQ(run("eval m.json --interval median").exit_code, 2);
+  EXPECT_EQ(run("eval m.json -o out.xyz").exit_code, 2);
+  EXPECT_EQ(run("eval m.json --chart out.pdf").exit_code, 2);
+  // A build without the renderer refuses --chart before any work; one with it gets as far as
+  // m.json's missing motion file.
+  CliRun chart = run("eval m.json --chart out.png");
+  const bool refused = chart.exit_code == 2 && chart.err.find("no chart renderer") != std::string::npos;
+  const bool reached_the_data = chart.exit_code == 1 && chart.err.find("file not found") != std::string::npos;
+  EXPECT_TRUE(refused || reached_the_data) << chart.exit_code << " " << chart.err;
+  CliRun l = run("label violin '" + sample + "'");
+  EXPECT_EQ(l.exit_code, 2);
+  EXPECT_NE(l.err.find("known rules: walk, run, charleston, soccer-kick, baseball-pitch"), std::string::npos) << l.err;
+}
+
+TEST_F(Cli, EvalOfThePaperTrials) {
+  KEYPOSE_REQUIRE_SHARED(cmu, "asf-amc");
+  const std::string manifest = (test::source_dir() / "data/manifests/paper_trials.json").string();
+  CliRun r = run("eval '" + manifest + "' --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["trials"].size(), 12u);
+  EXPECT_EQ(j["summary"]["categories"].size(), 5u);
+  for (const auto& t : j["trials"]) {
+    for (const auto& x : t["results"]) EXPECT_EQ(x["truths"], t["truth_frames"].size());
+  }
 }
 
 }  // namespace
