@@ -48,11 +48,23 @@ Result<std::vector<MappingOverride>> parse_mapping(std::string_view text, const 
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(text.begin(), text.end());
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error knows where; the parser also throws out_of_range, for a number too large
+    // for a double (found by fuzz/fuzz_mapping.cpp), which does not.
     std::string what = e.what();
+    if (const std::size_t id_end = what.find("] "); what.starts_with("[json.exception") && id_end != std::string::npos) {
+      what = what.substr(id_end + 2);
+    }
     if (const std::size_t colon = what.rfind(": "); colon != std::string::npos) what = what.substr(colon + 2);
-    return make_error(ErrorKind::bad_input, location_of_offset(text, e.byte > 0 ? e.byte - 1 : 0, name),
-                      "the mapping file is not valid JSON: " + what,
+    std::size_t offset = 0;
+    if (const auto* parse = dynamic_cast<const nlohmann::json::parse_error*>(&e)) {
+      offset = parse->byte > 0 ? parse->byte - 1 : 0;
+    } else if (const std::size_t open = what.find('\''), close = what.rfind('\''); open < close) {
+      // "number overflow parsing '1e999'": the number's first place in the text.
+      offset = std::min(text.find(what.substr(open + 1, close - open - 1)), text.size());
+    }
+    const SourceLocation where = location_of_offset(text, offset, name);
+    return make_error(ErrorKind::bad_input, where, "the mapping file is not valid JSON: " + what,
                       R"(expected an object such as { "head": "Head", "left_finger": null })");
   }
   if (!doc.is_object()) {

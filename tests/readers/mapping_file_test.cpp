@@ -33,6 +33,12 @@ TEST(MappingFile, Refusals) {
   ASSERT_FALSE(not_string.ok());
   EXPECT_NE(not_string.error().message.find("joint name or null"), std::string::npos);
 
+  // nlohmann throws out_of_range, not parse_error, for this (found by fuzz/fuzz_mapping.cpp).
+  auto huge = parse_mapping("{\n  \"head\": 1e999\n}", "m.json");
+  ASSERT_FALSE(huge.ok());
+  EXPECT_EQ(format_location(huge.error().where), "m.json:2:11");
+  EXPECT_NE(huge.error().message.find("not valid JSON: number overflow"), std::string::npos) << huge.error().message;
+
   EXPECT_FALSE(parse_mapping("[\"head\"]", "m.json").ok());
   EXPECT_FALSE(parse_mapping("", "m.json").ok());
 }
