@@ -102,8 +102,8 @@ Result<BatchSummary> run_batch_extraction(std::span<const MotionInput> motions, 
 
   BatchSummary summary;
   summary.total = motions.size();
-  std::vector<std::size_t> failed_indices;
-  std::mutex mutex;  // guards summary and failed_indices
+  std::vector<std::pair<std::size_t, BatchFailure>> failed;  // with the motion's index, to sort them
+  std::mutex mutex;                                          // guards summary and failed
   ProgressBar progress(motions.size(), options.show_progress);
   std::atomic<std::size_t> next{0};
   AsfCache asf_cache;
@@ -153,8 +153,7 @@ Result<BatchSummary> run_batch_extraction(std::span<const MotionInput> motions, 
         ++summary.written;
         summary.frames += outcome.frames;
       } else {
-        summary.failures.push_back({motion.path, std::move(status).error()});
-        failed_indices.push_back(i);
+        failed.push_back({i, BatchFailure{motion.path, std::move(status).error()}});
       }
       progress.advance(!status);
     }
@@ -169,12 +168,8 @@ Result<BatchSummary> run_batch_extraction(std::span<const MotionInput> motions, 
   progress.finish();
 
   // Failures in input order, whatever order the threads finished in.
-  std::vector<std::size_t> order(failed_indices.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return failed_indices[a] < failed_indices[b]; });
-  std::vector<BatchFailure> sorted;
-  for (std::size_t k : order) sorted.push_back(std::move(summary.failures[k]));
-  summary.failures = std::move(sorted);
+  std::sort(failed.begin(), failed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (auto& [index, failure] : failed) summary.failures.push_back(std::move(failure));
 
   if (!journal) {
     if (Status st = flush_file_system(options.output_dir.string()); !st) return std::move(st).error();

@@ -8,7 +8,8 @@ jobs=$(nproc)
 scripts/setup.sh build
 (cd build && ctest --output-on-failure -j "$jobs")
 
-scripts/setup.sh build-sanitize -DKEYPOSE_SANITIZE=address,undefined -DKEYPOSE_BUILD_BENCH=OFF
+# -O1, as the sanitizers' authors advise: it builds faster than -O2 and keeps reports precise.
+scripts/setup.sh build-sanitize -DKEYPOSE_SANITIZE=address,undefined -DKEYPOSE_BUILD_BENCH=OFF "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG"
 (cd build-sanitize && ctest --output-on-failure -j "$jobs")
 
 scripts/fuzz.sh "${KEYPOSE_FUZZ_SECONDS:-10}"
