@@ -1,5 +1,5 @@
 # libFuzzer targets, one per reader, and their bounded smoke runs as tests. Needs clang:
-#   CXX=clang++ cmake -S . -B build-fuzz -DKEYPOSE_BUILD_FUZZ=ON -DKEYPOSE_SANITIZE=address,undefined
+#   CXX=clang++ cmake -S . -B build-fuzz -DKEYPOSE_BUILD_FUZZ=ON -DKEYPOSE_SANITIZE=address,undefined -DKEYPOSE_BUILD_TESTS=OFF
 #   cmake --build build-fuzz --target fuzz && ctest --test-dir build-fuzz -R '^fuzz\.'
 # KEYPOSE_FUZZ_SECONDS sets how long each runs (default 10; scripts/fuzz.sh runs longer).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

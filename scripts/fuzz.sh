@@ -6,6 +6,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v clang++ >/dev/null || { echo "fuzz: clang++ is missing: run scripts/setup.sh first" >&2; exit 1; }
 CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DKEYPOSE_BUILD_FUZZ=ON -DKEYPOSE_SANITIZE=address,undefined \
-  -DKEYPOSE_BUILD_TESTS=OFF -DKEYPOSE_BUILD_BENCH=OFF -DKEYPOSE_BUILD_RENDER=OFF >/dev/null
+  -DKEYPOSE_BUILD_TESTS=OFF -DKEYPOSE_BUILD_BENCH=OFF >/dev/null
 cmake --build build-fuzz --target fuzz -j "$(nproc)"
 (cd build-fuzz && KEYPOSE_FUZZ_SECONDS=${1:-600} ctest --output-on-failure -j "$(nproc)")
