@@ -91,18 +91,19 @@ Result<AtomicFileWriter> AtomicFileWriter::create(const std::string& path) {
 }
 
 AtomicFileWriter::AtomicFileWriter(AtomicFileWriter&& other) noexcept
-    : path_(std::move(other.path_)), temp_(std::move(other.temp_)), fd_(std::exchange(other.fd_, -1)),
+    : path_(std::move(other.path_)), temp_(std::exchange(other.temp_, {})), fd_(std::exchange(other.fd_, -1)),
       slot_(std::exchange(other.slot_, -1)) {}
 
 AtomicFileWriter::~AtomicFileWriter() { discard(); }
 
 void AtomicFileWriter::discard() {
-  if (fd_ < 0) return;
-  ::close(fd_);
+  if (temp_.empty()) return;  // moved from, or committed
+  if (fd_ >= 0) ::close(fd_);
   ::unlink(temp_.c_str());
   release_slot(slot_);
   fd_ = -1;
   slot_ = -1;
+  temp_.clear();
 }
 
 Status AtomicFileWriter::append(std::string_view data) {
@@ -123,25 +124,21 @@ Status AtomicFileWriter::append(std::string_view data) {
 }
 
 Status AtomicFileWriter::commit(Durability durability) {
+  const char* failure = nullptr;
   if (durability == Durability::flushed && ::fsync(fd_) != 0) {
-    Error e = io_error(path_, "cannot flush the output to disk");
+    failure = "cannot flush the output to disk";
+  } else if (::close(std::exchange(fd_, -1)) != 0) {
+    failure = "cannot close the output";
+  } else if (::rename(temp_.c_str(), path_.c_str()) != 0) {
+    failure = "cannot move the output into place";
+  }
+  if (failure) {
+    Error e = io_error(path_, failure);  // before discard() changes errno
     discard();
     return e;
   }
-  const int fd = std::exchange(fd_, -1);
-  if (::close(fd) != 0) {
-    Error e = io_error(path_, "cannot close the output");
-    ::unlink(temp_.c_str());
-    release_slot(std::exchange(slot_, -1));
-    return e;
-  }
-  if (::rename(temp_.c_str(), path_.c_str()) != 0) {
-    Error e = io_error(path_, "cannot move the output into place");
-    ::unlink(temp_.c_str());
-    release_slot(std::exchange(slot_, -1));
-    return e;
-  }
   release_slot(std::exchange(slot_, -1));
+  temp_.clear();
   return {};
 }
 
