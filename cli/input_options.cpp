@@ -48,8 +48,10 @@ MotionOpenOptions motion_open_options(const InputOptions& options) {
   return open;
 }
 
-Result<MotionAnalysis> load_motion(const std::string& path, const InputOptions& options, bool keep_body_points) {
-  const MotionOpenOptions open = motion_open_options(options);
+Result<MotionAnalysis> load_motion(const std::string& path, const InputOptions& options, bool keep_body_points,
+                                   AsfCache* asf_cache) {
+  MotionOpenOptions open = motion_open_options(options);
+  open.asf_cache = asf_cache;
   AnalysisOptions analysis;
   analysis.keep_body_points = keep_body_points;
   analysis.skip_frames = options.skip_frames;

@@ -21,11 +21,13 @@ target_link_libraries(keypose_core PRIVATE keypose_warnings)
 
 add_library(keypose_readers
   readers/amc_reader.cpp
+  readers/asf_cache.cpp
   readers/asf_reader.cpp
   readers/bvh_reader.cpp
   readers/frame_rate.cpp
   readers/mapping_file.cpp
   readers/motion_file.cpp
+  readers/motion_folder.cpp
   readers/text_scanner.cpp
 )
 add_library(keypose::readers ALIAS keypose_readers)

@@ -18,19 +18,24 @@ keypose_add_test_program(core_tests
   core/generalized_variance_test.cpp
   core/gv_keyposes_test.cpp
   core/rest_pose_test.cpp
+  core/sin_cos_degrees_test.cpp
   core/smoothing_test.cpp
 )
 target_link_libraries(core_tests PRIVATE keypose_core)
 
 keypose_add_test_program(reader_tests
   readers/asf_amc_reader_test.cpp
+  readers/asf_cache_test.cpp
   readers/bvh_reader_test.cpp
   readers/cmu_corpus_test.cpp
   readers/cross_format_test.cpp
+  readers/fuzz_regression_test.cpp
   readers/mapping_file_test.cpp
+  readers/motion_folder_test.cpp
   readers/text_scanner_test.cpp
 )
 target_link_libraries(reader_tests PRIVATE keypose_readers)
+target_include_directories(reader_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)  # the fuzz drivers
 
 keypose_add_test_program(method_tests
   methods/body_axes_test.cpp
@@ -68,6 +73,7 @@ keypose_add_test_program(evaluation_tests
 target_link_libraries(evaluation_tests PRIVATE keypose_evaluation)
 
 keypose_add_test_program(cli_tests
+  cli/batch_test.cpp
   cli/cli_test.cpp
 )
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)

@@ -47,10 +47,28 @@ TEST_F(AtomicFile, FailureLeavesNothing) {
   EXPECT_EQ(entries(), 0u);
 }
 
+TEST_F(AtomicFile, WriterShowsNothingUntilCommitted) {
+  const fs::path target = dir_ / "lines.jsonl";
+  {
+    Result<AtomicFileWriter> w = AtomicFileWriter::create(target.string());
+    ASSERT_TRUE(w.ok());
+    ASSERT_TRUE(w->append("one\n").ok());
+    EXPECT_FALSE(fs::exists(target));
+  }  // dropped without commit: the temporary goes too
+  EXPECT_EQ(entries(), 0u);
+  Result<AtomicFileWriter> w = AtomicFileWriter::create(target.string());
+  ASSERT_TRUE(w.ok());
+  ASSERT_TRUE(w->append("one\n").ok());
+  ASSERT_TRUE(w->append("two\n").ok());
+  ASSERT_TRUE(w->commit().ok());
+  EXPECT_EQ(slurp(target), "one\ntwo\n");
+  EXPECT_EQ(entries(), 1u);
+}
+
 TEST_F(AtomicFile, InterruptCleanupRemovesOnlyTemporaries) {
   const fs::path target = dir_ / "kept.json";
   ASSERT_TRUE(write_file_atomically(target.string(), "done").ok());
-  remove_temporary_files_now();  // nothing in flight: nothing removed
+  remove_temporary_files_now();  // nothing in flight: nothing removed (and no file can be made after it)
   EXPECT_EQ(slurp(target), "done");
 }
 

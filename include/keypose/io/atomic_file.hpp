@@ -4,16 +4,57 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "keypose/core/error.hpp"
 
 namespace keypose {
 
+/// When the data reaches the disk. Either way the file appears whole or not at all to every
+/// reader, and an interrupted or killed process leaves no half-written file; `deferred` only
+/// gives up surviving a power loss until the caller calls flush_file_system().
+enum class Durability {
+  flushed,   ///< fsync before the rename. One disk round trip per file.
+  deferred,  ///< No fsync: for many files, made durable together by flush_file_system().
+};
+
 /// Writes `content` to `path` atomically. On failure nothing is left behind and the
 /// previous file, if any, is untouched.
-[[nodiscard]] Status write_file_atomically(const std::string& path, std::string_view content);
+[[nodiscard]] Status write_file_atomically(const std::string& path, std::string_view content,
+                                           Durability durability = Durability::flushed);
 
-/// Removes temporary files this process is writing; safe to call from a signal handler.
+/// Flushes everything written to the file system that holds `path` (syncfs).
+[[nodiscard]] Status flush_file_system(const std::string& path);
+
+/// The same for content produced in pieces (so it need not be held in memory at once):
+/// append() goes to the temporary file, commit() flushes and renames it over `path`.
+/// Destroyed without a successful commit(), it removes the temporary file.
+class AtomicFileWriter {
+ public:
+  [[nodiscard]] static Result<AtomicFileWriter> create(const std::string& path);
+  AtomicFileWriter(AtomicFileWriter&& other) noexcept;
+  AtomicFileWriter& operator=(AtomicFileWriter&&) = delete;
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+  ~AtomicFileWriter();
+
+  [[nodiscard]] Status append(std::string_view data);
+  [[nodiscard]] Status commit(Durability durability = Durability::flushed);
+
+ private:
+  AtomicFileWriter(std::string path, std::string temp, int fd, int slot)
+      : path_(std::move(path)), temp_(std::move(temp)), fd_(fd), slot_(slot) {}
+  void discard();
+
+  std::string path_;
+  std::string temp_;
+  int fd_ = -1;
+  int slot_ = -1;
+};
+
+/// Removes temporary files this process is writing, on every thread, and lets no new one be
+/// created (creating one fails from then on): for a process about to end. Safe to call from
+/// a signal handler.
 void remove_temporary_files_now();
 
 }  // namespace keypose

@@ -7,6 +7,7 @@
 
 #include "keypose/core/frame_source.hpp"
 #include "keypose/readers/asf_amc_reader.hpp"
+#include "keypose/readers/asf_cache.hpp"
 #include "keypose/readers/bvh_reader.hpp"
 
 namespace keypose {
@@ -15,6 +16,8 @@ enum class MotionFormat { bvh, amc, asf, unknown };
 
 /// By extension (.bvh, .amc, .asf, any case), else by the first bytes of the file.
 [[nodiscard]] MotionFormat detect_motion_format(const std::string& path);
+/// By extension only (no file access); unknown for any other extension.
+[[nodiscard]] MotionFormat detect_motion_format_by_name(const std::string& path);
 
 /// The ASF of a CMU AMC by naming: "07_01.amc" pairs with "07.asf" in the same folder or its
 /// parent; failing that, the folder's only ASF. nullopt when nothing fits.
@@ -26,6 +29,8 @@ struct MotionOpenOptions {
   std::string asf;  ///< Skeleton for an AMC; found by CMU naming when empty.
   /// Frame rate for any format (--fps); copied into bvh/amc by open_motion.
   std::optional<double> fps;
+  /// Where a batch keeps the ASF files it has read; null reads each ASF anew.
+  AsfCache* asf_cache = nullptr;
 };
 
 /// Opens `path` as a frame source. Warnings from the ASF go to `warnings`; the motion's own
