@@ -34,7 +34,7 @@ ContactSheet front_sheet(std::size_t figures) {
   sheet.camera = make_camera(o, CameraView::front);
   sheet.ground_height = 0.02;
   for (std::size_t i = 0; i < figures; ++i) {
-    sheet.figures.push_back({figure(0.5 + static_cast<double>(i)), "frame " + std::to_string(i), KeyposeKind::key});
+    sheet.figures.push_back({figure(0.5 + static_cast<double>(i)), "frame " + std::to_string(i), KeyposeKind::key, {}});
   }
   return sheet;
 }

@@ -25,21 +25,18 @@ inline void sin_cos_degrees(double degrees, double& sine, double& cosine) {
   const auto turns = static_cast<long long>(quotient + (quotient < 0 ? -0.5 : 0.5));
   const auto quarter_turns = static_cast<double>(turns);
   const double x = (degrees - 90.0 * quarter_turns) * degrees_to_radians;  // |x| <= pi/4
-  // fdlibm's __kernel_sin and __kernel_cos (Sun Microsystems, 1993): error below 1 ulp on |x| <= pi/4.
+  // Taylor series about 0, in z = x^2, evaluated by Horner's rule. On |x| <= pi/4 the first
+  // omitted terms are below x^17/17! = 4.6e-17 (sine) and x^18/18! = 2.0e-18 (cosine), under
+  // half an ulp of the results; the coefficients are 1/n! rounded to double.
   const double z = x * x;
-  const double s = x + z * x * (-1.66666666666666324348e-01 +
-                                z * (8.33333333332248946124e-03 +
-                                     z * (-1.98412698298579493134e-04 +
-                                          z * (2.75573137070700676789e-06 +
-                                               z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
-  const double r = z * (4.16666666666666019037e-02 +
-                        z * (-1.38888888888741095749e-03 +
-                             z * (2.48015872894767294178e-05 +
-                                  z * (-2.75573143513906633035e-07 +
-                                       z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
-  const double half_z = 0.5 * z;
-  const double w = 1.0 - half_z;
-  const double c = w + (((1.0 - w) - half_z) + z * r);
+  constexpr double f3 = 1.0 / 6, f5 = 1.0 / 120, f7 = 1.0 / 5040, f9 = 1.0 / 362880, f11 = 1.0 / 39916800,
+                   f13 = 1.0 / 6227020800.0, f15 = 1.0 / 1307674368000.0;
+  constexpr double f2 = 1.0 / 2, f4 = 1.0 / 24, f6 = 1.0 / 720, f8 = 1.0 / 40320, f10 = 1.0 / 3628800,
+                   f12 = 1.0 / 479001600, f14 = 1.0 / 87178291200.0, f16 = 1.0 / 20922789888000.0;
+  const double s =
+      x + x * z * (-f3 + z * (f5 + z * (-f7 + z * (f9 + z * (-f11 + z * (f13 - z * f15))))));
+  const double c =
+      1.0 + z * (-f2 + z * (f4 + z * (-f6 + z * (f8 + z * (-f10 + z * (f12 + z * (-f14 + z * f16)))))));
   switch (turns & 3) {
     case 0: sine = s; cosine = c; break;
     case 1: sine = c; cosine = -s; break;
