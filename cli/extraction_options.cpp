@@ -18,6 +18,9 @@ void ExtractionOptions::add_to(CLI::App& command, bool with_method) {
     for (const std::string& n : method_names()) names += (names.empty() ? "" : ", ") + n;
     command.add_option("--method", method, "Extraction method: " + names)->capture_default_str();
     command.add_option("--param", parameters, "A method parameter KEY=VALUE (repeatable; see README, Methods)");
+    count_option_ = command.add_option("--count", count, "How many keyposes, for methods that take a count "
+                                                         "(salient, uniform): the same as --param count=N")
+                        ->check(CLI::PositiveNumber);
   }
   mode_option_ = command.add_option("--mode", mode, "Keyposes at maxima (the paper's best), minima, or both")
                      ->check(CLI::IsMember({"max", "min", "both"}))
@@ -50,6 +53,7 @@ Result<std::unique_ptr<KeyposeMethod>> ExtractionOptions::make() const {
     }
     p[item.substr(0, eq)] = item.substr(eq + 1);
   }
+  if (count_option_ && count_option_->count() > 0) p["count"] = std::to_string(count);
   if (mode_option_ && mode_option_->count() > 0) p["mode"] = mode;
   if (literal) p["literal"] = "true";
   if (smooth_option_ && smooth_option_->count() > 0) p["smooth"] = std::to_string(smooth_seconds);

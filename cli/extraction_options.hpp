@@ -19,6 +19,7 @@ struct ExtractionOptions {
   double smooth_seconds = GvKeyposeSettings{}.smoothing_sigma_seconds;
   double min_prominence = GvKeyposeSettings{}.min_prominence;
   std::vector<std::string> parameters;  ///< --param key=value, method-specific
+  std::size_t count = 0;                ///< --count N: the keypose count of count-taking methods
 
   /// Registers the options; `with_method` adds --method and --param (not for `curve`).
   void add_to(CLI::App& command, bool with_method = true);
@@ -29,6 +30,7 @@ struct ExtractionOptions {
   [[nodiscard]] Result<std::unique_ptr<KeyposeMethod>> make() const;
 
  private:
+  CLI::Option* count_option_ = nullptr;
   CLI::Option* mode_option_ = nullptr;
   CLI::Option* literal_option_ = nullptr;
   CLI::Option* smooth_option_ = nullptr;

@@ -121,6 +121,18 @@ TEST_F(Cli, ModesAndLiteral) {
   EXPECT_GE(count("--mode max --literal"), max);
 }
 
+TEST_F(Cli, CountIsForMethodsThatTakeOne) {
+  CliRun r = run("extract '" + sample + "' --format json --method uniform --count 3");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["keyposes"].size(), 3u);
+  EXPECT_EQ(j["keyposes"][0]["kind"], "key");
+  EXPECT_TRUE(j["keyposes"][0]["prominence"].is_null());
+  CliRun gv = run("extract '" + sample + "' --count 3");
+  EXPECT_EQ(gv.exit_code, 2);
+  EXPECT_NE(gv.err.find("method 'gv' has no parameter 'count'"), std::string::npos) << gv.err;
+}
+
 TEST_F(Cli, OutputFilesAreWrittenWhole) {
   CliRun r = run("extract '" + sample + "' -o keys.json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
