@@ -13,7 +13,11 @@ mkdir -p docs/images
 "$keypose" plot data/sample/07_01.amc --mode both --truth data/groundtruth/07_01.json -o docs/images/curve.png
 "$keypose" sheet data/sample/07_01.amc --mode both -o docs/images/sheet.png
 if [ -d ../shared/data/cmu ]; then
-  "$keypose" eval data/manifests/paper_trials.json --with-literal --chart docs/images/chart.png --format csv >/dev/null
+  # The paper's three patterns, the improved extractor and the strongest comparison methods
+  # that are not told the number of keyposes (docs/results.md has every method).
+  "$keypose" eval data/manifests/paper_trials.json --setting gv:mode=min --setting gv:mode=max \
+    --setting gv:mode=both --setting gv-stops --setting kinesphere:mode=max --setting simplify \
+    --setting salient:error=1 --chart docs/images/chart.png --format csv >/dev/null
 else
   echo "make_pictures: ../shared/data/cmu is not there: docs/images/chart.png left as it is" >&2
 fi

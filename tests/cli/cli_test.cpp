@@ -1,15 +1,13 @@
 // The command line as a user meets it: exit codes, messages, outputs (README "Exit codes").
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/cli_runner.hpp"
 #include "test_support.hpp"
 
 namespace keypose {
@@ -17,18 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::CliRun;
+using test::slurp;
 
 class Cli : public ::testing::Test {
  protected:
@@ -39,19 +27,9 @@ class Cli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  CliRun run(const std::string& args) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string command = std::string("cd '") + dir_.string() + "' && '" + KEYPOSE_BINARY + "' " + args + " >'" +
-                                out.string() + "' 2>'" + err.string() + "'";
-    const int status = std::system(command.c_str());
-    CliRun r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    fs::remove(out);
-    fs::remove(err);
-    return r;
-  }
+  CliRun run(const std::string& args) { return run_in(dir_, args); }
+  /// Runs the tool with `folder` as the working directory.
+  CliRun run_in(const fs::path& folder, const std::string& args) { return test::run_keypose(folder, dir_, args); }
   std::string write(const std::string& name, const std::string& content) {
     std::ofstream(dir_ / name, std::ios::binary) << content;
     return (dir_ / name).string();
@@ -119,6 +97,19 @@ TEST_F(Cli, ModesAndLiteral) {
   const std::size_t max = count("--mode max"), min = count("--mode min"), both = count("--mode both");
   EXPECT_EQ(both, max + min);
   EXPECT_GE(count("--mode max --literal"), max);
+}
+
+TEST_F(Cli, ReadmeWorkedExampleIsTheRealOutput) {
+  // The README shows `build/cli/keypose extract data/sample/07_01.amc` and its table.
+  const std::string readme = slurp(test::source_dir() / "README.md");
+  const std::string command = "$ build/cli/keypose extract data/sample/07_01.amc\n";
+  const std::size_t start = readme.find(command);
+  ASSERT_NE(start, std::string::npos);
+  const std::size_t end = readme.find("```", start);
+  const std::string shown = readme.substr(start + command.size(), end - start - command.size());
+  const CliRun r = run_in(test::source_dir(), "extract data/sample/07_01.amc --format table");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, shown);
 }
 
 TEST_F(Cli, CountIsForMethodsThatTakeOne) {

@@ -1,16 +1,12 @@
 // `keypose plot` and `keypose sheet` as a user meets them: exit codes, messages, pictures
 // that hold what `extract` finds with the same flags, and no partial output.
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/cli_runner.hpp"
 #include "keypose/render/f_measure_chart.hpp"
 #include "render/picture_test_support.hpp"
 #include "test_support.hpp"
@@ -21,36 +17,15 @@ namespace {
 namespace fs = std::filesystem;
 using test::count_svg_paths;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::CliRun;
+using test::slurp;
 
 class RenderCli : public test::PictureTest {
  protected:
   CliRun run(const std::string& args) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
     // Under AddressSanitizer, fontconfig's caches are not a leak of ours (no effect otherwise).
     const std::string suppressions = (test::source_dir() / "tests" / "render" / "fontconfig.supp").string();
-    const std::string command = std::string("cd '") + dir_.string() +
-                                "' && LSAN_OPTIONS=print_suppressions=0:suppressions='" + suppressions + "' '" +
-                                KEYPOSE_BINARY + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
-    const int status = std::system(command.c_str());
-    CliRun r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    fs::remove(out);
-    fs::remove(err);
-    return r;
+    return test::run_keypose(dir_, dir_, args, "LSAN_OPTIONS=print_suppressions=0:suppressions='" + suppressions + "'");
   }
   std::string write(const std::string& name, const std::string& content) {
     std::ofstream(dir_ / name, std::ios::binary) << content;
