@@ -6,18 +6,13 @@
 
 #include "keypose/readers/asf_amc_reader.hpp"
 #include "keypose/readers/frame_rate.hpp"
+#include "ascii_case.hpp"
 
 namespace keypose {
 
 namespace {
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) {
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  }
-  return out;
-}
+using readers_detail::ascii_lower;
 
 bool parse_frame_number(std::string_view token, long long& number) {
   if (token.empty() || token.front() < '0' || token.front() > '9') return false;
@@ -80,7 +75,7 @@ Status AmcSource::parse_header() {
   for (const Joint& j : sk.joints) {
     if (j.is_end_point) continue;
     by_name_.emplace(j.name, static_cast<int>(bones_.size()));
-    by_name_.emplace(lower(j.name), static_cast<int>(bones_.size()));
+    by_name_.emplace(ascii_lower(j.name), static_cast<int>(bones_.size()));
     bones_.push_back({j.name, j.first_channel, j.channel_count});
   }
   seen_.assign(bones_.size(), 0);
@@ -96,7 +91,7 @@ Status AmcSource::parse_header() {
     }
     const std::string_view t = s.token();
     if (t.starts_with(':')) {
-      const std::string key = lower(t);
+      const std::string key = ascii_lower(t);
       if (key == ":degrees") amc_degrees = true;
       else if (key == ":radians") amc_degrees = false;
       else if (key != ":fully-specified") warnings_.push_back({s.token_location(), fmt::format("unknown AMC keyword '{}' ignored", std::string(t))});
@@ -141,7 +136,7 @@ int AmcSource::find_bone(std::string_view name) {
   const std::size_t k = current_order_.size();
   if (k < previous_order_.size() && bones_[previous_order_[k]].name == name) return previous_order_[k];
   auto it = by_name_.find(std::string(name));
-  if (it == by_name_.end()) it = by_name_.find(lower(name));
+  if (it == by_name_.end()) it = by_name_.find(ascii_lower(name));
   return it == by_name_.end() ? -1 : it->second;
 }
 

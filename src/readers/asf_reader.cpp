@@ -5,18 +5,13 @@
 #include <fmt/format.h>
 
 #include "keypose/readers/asf_amc_reader.hpp"
+#include "ascii_case.hpp"
 
 namespace keypose {
 
 namespace {
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) {
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  }
-  return out;
-}
+using readers_detail::ascii_lower;
 
 struct AsfToken {
   std::string text;
@@ -170,7 +165,7 @@ class AsfParser {
     return !lexer_.peek(t) || (t->first_on_line && t->text.starts_with(':'));
   }
   Result<ChannelKind> dof_kind(const AsfToken& t, bool root) {
-    const std::string k = lower(t.text);
+    const std::string k = ascii_lower(t.text);
     if (k == "rx") return ChannelKind::x_rotation;
     if (k == "ry") return ChannelKind::y_rotation;
     if (k == "rz") return ChannelKind::z_rotation;
@@ -204,7 +199,7 @@ Result<AsfSkeleton> AsfParser::parse() {
   AsfToken t;
   bool any = false;
   while (lexer_.next(t)) {
-    const std::string key = lower(t.text);
+    const std::string key = ascii_lower(t.text);
     if (!any && !key.starts_with(':')) {
       return token_error(t, fmt::format("expected an ASF keyword such as ':version', found '{}'", t.text.substr(0, 40)),
                          "is this an ASF file?");
@@ -238,7 +233,7 @@ Status AsfParser::parse_units() {
     AsfToken key;
     lexer_.next(key);
     std::vector<AsfToken> args = lexer_.rest_of_line();
-    const std::string k = lower(key.text);
+    const std::string k = ascii_lower(key.text);
     if (args.size() != 1) return token_error(key, fmt::format("':units {}' needs one value", key.text), count_hint);
     if (k == "length") {
       double v = 0;
@@ -246,7 +241,7 @@ Status AsfParser::parse_units() {
       if (!(v > 0)) return token_error(args[0], "':units length' must be positive");
       length_unit_ = v;
     } else if (k == "angle") {
-      const std::string a = lower(args[0].text);
+      const std::string a = ascii_lower(args[0].text);
       if (a == "deg" || a == "degree" || a == "degrees") {
         degrees_ = true;
       } else if (a == "rad" || a == "radian" || a == "radians") {
@@ -268,7 +263,7 @@ Status AsfParser::parse_root() {
     AsfToken key;
     lexer_.next(key);
     std::vector<AsfToken> args = lexer_.rest_of_line();
-    const std::string k = lower(key.text);
+    const std::string k = ascii_lower(key.text);
     if (k == "order") {
       root_order_.clear();
       for (const AsfToken& a : args) {
@@ -281,7 +276,7 @@ Status AsfParser::parse_root() {
       }
     } else if (k == "axis") {
       if (args.size() != 1) return token_error(key, "root 'axis' needs one rotation order, such as XYZ");
-      root_axis_ = lower(args[0].text);
+      root_axis_ = ascii_lower(args[0].text);
       root_axis_token_ = args[0];
     } else if (k == "position" || k == "orientation") {
       if (args.size() != 3) return token_error(key, fmt::format("root '{}' needs three numbers", key.text), count_hint);
@@ -301,7 +296,7 @@ Status AsfParser::parse_bonedata() {
   while (!at_section_start()) {
     AsfToken begin;
     lexer_.next(begin);
-    if (lower(begin.text) != "begin") {
+    if (ascii_lower(begin.text) != "begin") {
       return token_error(begin, fmt::format("expected 'begin' of a bone, found '{}'", begin.text.substr(0, 40)));
     }
     if (Status st = parse_bone(begin); !st) return st;
@@ -316,14 +311,14 @@ Status AsfParser::parse_bone(const AsfToken& begin) {
   for (;;) {
     AsfToken key;
     if (!lexer_.next(key)) return token_error(begin, "this bone has no 'end'", "the file may be truncated");
-    const std::string k = lower(key.text);
+    const std::string k = ascii_lower(key.text);
     if (k == "end") break;
     if (key.text.starts_with(':')) return token_error(key, fmt::format("'{}' inside a bone: its 'end' is missing", key.text));
     if (k == "limits") {
       // Pairs of numbers (or inf), possibly over several lines.
       AsfToken* t = nullptr;
       while (lexer_.peek(t)) {
-        const std::string v = lower(t->text);
+        const std::string v = ascii_lower(t->text);
         double ignored = 0;
         if (parse_number(t->text, ignored) != NumberProblem::none && v != "inf" && v != "-inf" && v != "+inf") break;
         AsfToken drop;
@@ -351,7 +346,7 @@ Status AsfParser::parse_bone(const AsfToken& begin) {
       if (Status st = parse_double(args[0], bone.axis_angles.x); !st) return st;
       if (Status st = parse_double(args[1], bone.axis_angles.y); !st) return st;
       if (Status st = parse_double(args[2], bone.axis_angles.z); !st) return st;
-      bone.axis_order = lower(args[3].text);
+      bone.axis_order = ascii_lower(args[3].text);
       Result<Mat3> check = euler_rotation(args[3], bone.axis_order, {}, 1.0);
       if (!check) return std::move(check).error();
     } else if (k == "dof") {
@@ -373,7 +368,7 @@ Status AsfParser::parse_bone(const AsfToken& begin) {
     }
   }
   if (bone.name.empty()) return token_error(begin, "this bone has no name");
-  if (lower(bone.name) == "root") return make_error(ErrorKind::bad_input, bone.where, "a bone may not be called 'root'");
+  if (ascii_lower(bone.name) == "root") return make_error(ErrorKind::bad_input, bone.where, "a bone may not be called 'root'");
   if (bone_index_.contains(bone.name)) {
     return make_error(ErrorKind::bad_input, bone.where, fmt::format("bone '{}' is defined twice", bone.name));
   }
@@ -391,17 +386,17 @@ Status AsfParser::parse_bone(const AsfToken& begin) {
 Status AsfParser::parse_hierarchy() {
   seen_hierarchy_ = true;
   AsfToken begin;
-  if (!lexer_.next(begin) || lower(begin.text) != "begin") {
+  if (!lexer_.next(begin) || ascii_lower(begin.text) != "begin") {
     return make_error(ErrorKind::bad_input, begin.where.line ? begin.where : lexer_.location(),
                       "expected 'begin' after :hierarchy");
   }
   for (;;) {
     AsfToken parent;
     if (!lexer_.next(parent)) return token_error(begin, ":hierarchy has no 'end'", "the file may be truncated");
-    if (lower(parent.text) == "end") break;
+    if (ascii_lower(parent.text) == "end") break;
     if (parent.text.starts_with(':')) return token_error(parent, ":hierarchy has no 'end' before this section");
     int parent_index = -1;
-    if (lower(parent.text) != "root") {
+    if (ascii_lower(parent.text) != "root") {
       const auto it = bone_index_.find(parent.text);
       if (it == bone_index_.end()) {
         return token_error(parent, fmt::format("the hierarchy names bone '{}', which :bonedata does not define", parent.text));

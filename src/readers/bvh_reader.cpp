@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "keypose/readers/frame_rate.hpp"
+#include "ascii_case.hpp"
 
 namespace keypose {
 
@@ -14,15 +15,9 @@ namespace {
 
 constexpr int max_depth = 256;
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) {
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  }
-  return out;
-}
+using readers_detail::ascii_lower;
 
-bool keyword_is(std::string_view token, std::string_view keyword) { return lower(token) == keyword; }
+bool keyword_is(std::string_view token, std::string_view keyword) { return ascii_lower(token) == keyword; }
 
 /// A joint as parsed, before a ROOT is chosen. Channels index the full frame.
 struct ParsedJoint {
@@ -150,7 +145,7 @@ Status BvhSource::parse_joint(int parent, int root, int depth, bool is_root) {
                           "braces are unbalanced or the file is truncated");
     }
     const std::string_view t = s.token(true);
-    const std::string key = lower(t);
+    const std::string key = ascii_lower(t);
     if (key == "}") break;
     if (key == "offset") {
       if (seen_offset) return s.error_at_token(fmt::format("joint '{}' has a second OFFSET", name));
@@ -222,7 +217,7 @@ Status BvhSource::parse_end_site(int parent, int root) {
     s.skip_space();
     if (s.at_end()) return s.error_here("the file ends inside an End Site: a '}' is missing");
     const std::string_view t = s.token(true);
-    const std::string key = lower(t);
+    const std::string key = ascii_lower(t);
     if (key == "}") break;
     if (key == "offset") {
       if (seen_offset) return s.error_at_token("End Site has a second OFFSET");
@@ -280,7 +275,7 @@ Status BvhSource::parse_channels(ParsedJoint& joint) {
     if (s.at_line_end()) break;
     const std::string_view name = s.token(true);
     if (name == "{" || name == "}") return s.error_at_token("unexpected brace on a CHANNELS line");
-    const std::string key = lower(name);
+    const std::string key = ascii_lower(name);
     ChannelKind kind;
     if (key == "xposition") kind = ChannelKind::x_position;
     else if (key == "yposition") kind = ChannelKind::y_position;
@@ -324,7 +319,7 @@ Status BvhSource::parse_motion_header() {
   header_.format = "bvh";
   s.skip_space();
   std::string_view t = s.token(true);
-  std::string key = lower(t);
+  std::string key = ascii_lower(t);
   if (!key.starts_with("frames")) {
     return s.error_at_token(fmt::format("expected 'Frames:' after MOTION, found '{}'", std::string(t.substr(0, 40))));
   }
@@ -357,7 +352,7 @@ Status BvhSource::parse_motion_header() {
       return s.error_at_token(fmt::format("expected 'Frame Time:', found '{}'", std::string(frame_word.substr(0, 40))));
     }
     s.skip_blanks();
-    std::string time_word = lower(s.token(true));
+    std::string time_word = ascii_lower(s.token(true));
     std::string value_text;
     if (time_word.starts_with("time")) {
       value_text = time_word.substr(4);

@@ -1,4 +1,5 @@
 #include "keypose/readers/motion_file.hpp"
+#include "ascii_case.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -11,17 +12,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string lower(std::string s) {
-  for (char& c : s) {
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  }
-  return s;
-}
+using readers_detail::ascii_lower;
 
 }  // namespace
 
 MotionFormat detect_motion_format_by_name(const std::string& path) {
-  const std::string ext = lower(fs::path(path).extension().string());
+  const std::string ext = ascii_lower(fs::path(path).extension().string());
   if (ext == ".bvh") return MotionFormat::bvh;
   if (ext == ".amc") return MotionFormat::amc;
   if (ext == ".asf") return MotionFormat::asf;
@@ -34,7 +30,7 @@ MotionFormat detect_motion_format(const std::string& path) {
   std::string head(512, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
-  const std::string h = lower(head);
+  const std::string h = ascii_lower(head);
   const std::size_t start = h.find_first_not_of(" \t\r\n\xef\xbb\xbf");
   if (start != std::string::npos && h.compare(start, 9, "hierarchy") == 0) return MotionFormat::bvh;
   if (h.find(":fully-specified") != std::string::npos || h.find("#!oml") != std::string::npos) return MotionFormat::amc;
@@ -60,7 +56,7 @@ std::optional<std::string> find_asf_for_amc(const std::string& amc_path) {
   std::optional<std::string> only;
   const fs::path dir = folder.empty() ? fs::path(".") : folder;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-    if (lower(it->path().extension().string()) != ".asf") continue;
+    if (ascii_lower(it->path().extension().string()) != ".asf") continue;
     if (only) return std::nullopt;  // several: do not guess
     only = it->path().string();
   }
