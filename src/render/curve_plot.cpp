@@ -48,6 +48,14 @@ struct Layout {
 
 constexpr double swatch_width = 26;
 
+/// How a curve is stroked; the legend's swatch uses the same.
+struct LineStyle {
+  Rgb colour;
+  double width;
+};
+constexpr LineStyle raw_style{greys::raw_curve, 1.3};        ///< The raw curve under a smoothed one.
+constexpr LineStyle signal_style{okabe_ito::black, 2};       ///< The curve the markers sit on.
+
 bool in_skipped(const CurvePlot& p, double t) {
   return std::any_of(p.skipped.begin(), p.skipped.end(), [t](const TimeSpan& s) { return t >= s.begin && t <= s.end; });
 }
@@ -164,19 +172,15 @@ void draw_swatch(cairo_t* cr, const LegendEntry& e) {
   cairo_new_path(cr);
   switch (e.swatch) {
     case Swatch::raw_line:
-      set_colour(cr, greys::raw_curve);
-      cairo_set_line_width(cr, 1.3);
+    case Swatch::signal_line: {
+      const LineStyle& style = e.swatch == Swatch::raw_line ? raw_style : signal_style;
+      set_colour(cr, style.colour);
+      cairo_set_line_width(cr, style.width);
       cairo_move_to(cr, x0, y);
       cairo_line_to(cr, x1, y);
       cairo_stroke(cr);
       break;
-    case Swatch::signal_line:
-      set_colour(cr, okabe_ito::black);
-      cairo_set_line_width(cr, 2);
-      cairo_move_to(cr, x0, y);
-      cairo_line_to(cr, x1, y);
-      cairo_stroke(cr);
-      break;
+    }
     case Swatch::maximum: draw_keypose_marker(cr, xm, y, KeyposeKind::maximum, marker_size); break;
     case Swatch::minimum: draw_keypose_marker(cr, xm, y, KeyposeKind::minimum, marker_size); break;
     case Swatch::key: draw_keypose_marker(cr, xm, y, KeyposeKind::key, marker_size); break;
@@ -209,9 +213,9 @@ void draw_skipped(cairo_t* cr, const CurvePlotLayout& f, const TimeSpan& span) {
 }
 
 void draw_curve(cairo_t* cr, const CurvePlotLayout& f, const std::vector<double>& times,
-                const std::vector<double>& values, Rgb colour, double width) {
-  set_colour(cr, colour);
-  cairo_set_line_width(cr, width);
+                const std::vector<double>& values, const LineStyle& style) {
+  set_colour(cr, style.colour);
+  cairo_set_line_width(cr, style.width);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   bool pen_down = false;
   for (std::size_t i = 0; i < values.size() && i < times.size(); ++i) {
@@ -301,10 +305,10 @@ void draw(cairo_t* cr, const Layout& l, const CurvePlot& p) {
   cairo_set_dash(cr, nullptr, 0, 0);
 
   if (p.signal.empty()) {
-    draw_curve(cr, f, p.times, p.raw, okabe_ito::black, 2);
+    draw_curve(cr, f, p.times, p.raw, signal_style);
   } else {
-    draw_curve(cr, f, p.times, p.raw, greys::raw_curve, 1.3);
-    draw_curve(cr, f, p.times, p.signal, okabe_ito::black, 2);
+    draw_curve(cr, f, p.times, p.raw, raw_style);
+    draw_curve(cr, f, p.times, p.signal, signal_style);
   }
   cairo_restore(cr);
   for (const CurveMarker& m : p.keyposes) draw_keypose_marker(cr, f.x(m.time), f.y(m.value), m.kind, marker_size);
