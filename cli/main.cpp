@@ -1,4 +1,6 @@
 // keypose: keyposes of motion-capture recordings from the generalized variance of body points.
+#include <malloc.h>
+
 #include <csignal>
 #include <cstdio>
 
@@ -18,9 +20,19 @@ extern "C" void on_interrupt(int signal) {
   std::raise(signal);
 }
 
+/// A run is one short process whose large arrays (the GV, the pose speeds, the extrema's
+/// temporaries) come and go: keep freed memory in the heap for the next one instead of
+/// returning it to the kernel, so that pages are touched for the first time (about 10 us each
+/// here) once per process, not once per array.
+void keep_freed_memory() {
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest: blocks up to 32 MB from the heap
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  keep_freed_memory();
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace keypose {
 
@@ -64,30 +65,36 @@ double prominence(std::span<const double> signal, const Extremum& extremum) {
 
 namespace {
 
-/// For every sample i of `height`, the lowest sample between i and the nearest strictly higher
-/// one before it (the start if none), i and that one excluded, capped at height[i]: prominence()'s
-/// left base. `reversed` does it from the other end (the right base). A stack holds the samples
-/// still without a higher one after them, each with the lowest sample between it and the one
-/// below it on the stack.
-std::vector<double> bases(const std::vector<double>& height, bool reversed) {
-  const std::size_t n = height.size();
-  std::vector<double> out(n);
+/// prominence()'s left base (the right one when `reversed`) of every extremum of `kind`, into
+/// base[k] for extrema[k]: the lowest height between the extremum and the nearest strictly
+/// higher sample before it (the start if none), both excluded, capped at its own height.
+/// Heights are the signal's for maxima, its negation for minima. One pass over the samples: a
+/// stack holds those still without a higher one after them, each with the lowest sample between
+/// it and the one below it on the stack. `by_index`: the extrema's positions, by sample index.
+void bases(std::span<const double> signal, ExtremumKind kind, bool reversed, std::span<const Extremum> extrema,
+           std::span<const std::size_t> by_index, std::span<double> base) {
+  const std::size_t n = signal.size(), m = by_index.size();
+  const double sign = kind == ExtremumKind::maximum ? 1.0 : -1.0;  // exact: h is the signal or its negation
   struct Entry {
     double height, lowest_before;
   };
   std::vector<Entry> stack;
-  for (std::size_t step = 0; step < n; ++step) {
+  std::size_t next = 0;  // extrema passed so far, in the pass's direction
+  for (std::size_t step = 0; step < n && next < m; ++step) {
     const std::size_t i = reversed ? n - 1 - step : step;
-    const double h = height[i];
+    const double h = sign * signal[i];
     double lowest = INFINITY;
     while (!stack.empty() && stack.back().height <= h) {
       lowest = std::min({lowest, stack.back().height, stack.back().lowest_before});
       stack.pop_back();
     }
-    out[i] = std::min(h, lowest);
+    for (; next < m; ++next) {
+      const std::size_t k = by_index[reversed ? m - 1 - next : next];
+      if (extrema[k].index != i) break;
+      if (extrema[k].kind == kind) base[k] = std::min(h, lowest);
+    }
     stack.push_back({h, lowest});
   }
-  return out;
 }
 
 }  // namespace
@@ -96,24 +103,25 @@ std::vector<double> prominences(std::span<const double> signal, std::span<const 
   std::vector<double> out(extrema.size());
   // The scan's rules for NaN (never higher, never lower) are not the stack's: scan then.
   const bool has_nan = std::any_of(signal.begin(), signal.end(), [](double v) { return std::isnan(v); });
-  const bool any_max =
-      std::any_of(extrema.begin(), extrema.end(), [](const Extremum& e) { return e.kind == ExtremumKind::maximum; });
-  const bool any_min =
-      std::any_of(extrema.begin(), extrema.end(), [](const Extremum& e) { return e.kind == ExtremumKind::minimum; });
   if (has_nan || extrema.size() < 8) {
     for (std::size_t k = 0; k < extrema.size(); ++k) out[k] = prominence(signal, extrema[k]);
     return out;
   }
-  std::vector<double> up(signal.begin(), signal.end()), down(signal.size());
-  for (std::size_t i = 0; i < signal.size(); ++i) down[i] = -signal[i];
-  std::vector<double> up_left, up_right, down_left, down_right;
-  if (any_max) up_left = bases(up, false), up_right = bases(up, true);
-  if (any_min) down_left = bases(down, false), down_right = bases(down, true);
+  // Only the extrema's bases are kept: no array as long as the signal besides the stack.
+  std::vector<std::size_t> by_index(extrema.size());
+  std::iota(by_index.begin(), by_index.end(), std::size_t{0});
+  std::stable_sort(by_index.begin(), by_index.end(),
+                   [&](std::size_t a, std::size_t b) { return extrema[a].index < extrema[b].index; });
+  std::vector<double> left(extrema.size()), right(extrema.size());
+  for (ExtremumKind kind : {ExtremumKind::maximum, ExtremumKind::minimum}) {
+    if (std::none_of(extrema.begin(), extrema.end(), [kind](const Extremum& e) { return e.kind == kind; })) continue;
+    bases(signal, kind, false, extrema, by_index, left);
+    bases(signal, kind, true, extrema, by_index, right);
+  }
   for (std::size_t k = 0; k < extrema.size(); ++k) {
-    const std::size_t i = extrema[k].index;
-    const bool is_max = extrema[k].kind == ExtremumKind::maximum;
-    const double peak = is_max ? up[i] : down[i];
-    out[k] = is_max ? peak - std::max(up_left[i], up_right[i]) : peak - std::max(down_left[i], down_right[i]);
+    const double v = signal[extrema[k].index];
+    const double peak = extrema[k].kind == ExtremumKind::maximum ? v : -v;
+    out[k] = peak - std::max(left[k], right[k]);
   }
   return out;
 }

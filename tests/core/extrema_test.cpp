@@ -1,5 +1,6 @@
 #include "keypose/core/extrema.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -128,7 +129,12 @@ TEST(Prominences, OnePassGivesWhatTheScanPerExtremumGives) {
               (trial % 3 == 0 ? 0.01 * static_cast<double>(i % 50) : 0.0);
       signal[i] = trial % 2 == 0 ? walk : static_cast<double>(random() % levels) / 7.0;
     }
-    const std::vector<Extremum> extrema = find_local_extrema(signal, ExtremaSelection::both);
+    std::vector<Extremum> extrema = find_local_extrema(signal, ExtremaSelection::both);
+    // Any order of the extrema (some repeated), not only find_local_extrema's.
+    if (trial % 5 == 0 && !extrema.empty()) {
+      extrema.push_back(extrema.front());
+      std::shuffle(extrema.begin(), extrema.end(), random);
+    }
     const std::vector<double> fast = prominences(signal, extrema);
     ASSERT_EQ(fast.size(), extrema.size());
     for (std::size_t k = 0; k < extrema.size(); ++k) {
