@@ -27,36 +27,31 @@ double pose_size(std::span<const double> pose, std::size_t point_count) {
 
 namespace {
 
-/// Four doubles, operated on lane by lane (GCC's vector extension: each lane is the IEEE
-/// operation on its own, as the plain code would do it).
-typedef double Lanes __attribute__((vector_size(32)));
+/// Eight doubles, operated on lane by lane (GCC's vector extension: each lane is the IEEE
+/// operation on its own, as the plain code would do it); one AVX-512 register, two AVX2 ones.
+typedef double Lanes __attribute__((vector_size(64)));
 
 /// out[c] = the sum over k of weights[k] rows[k][c], added in k order from 0 (gaussian_smooth's
-/// order for each coordinate), 16 coordinates at a time so that their sums stay in registers.
-/// Multiplications and additions apart (no FMA: core is built with -ffp-contract=off), so the
-/// AVX2 clone gives the numbers of the plain one.
+/// order for each coordinate), 48 coordinates (16 points) at a time in six independent sums, so
+/// that their additions overlap instead of each waiting for the one before. Multiplications and
+/// additions apart (no FMA: core is built with -ffp-contract=off), so the vector clones give the
+/// numbers of the plain one.
 KEYPOSE_VECTOR_CLONES void weighted_sum(const double* const* rows, const double* weights, std::size_t taps,
                                         std::size_t d, double* __restrict out) {
+  constexpr std::size_t lanes = 6;
   std::size_t c = 0;
-  for (; c + 16 <= d; c += 16) {
-    Lanes s0 = {0, 0, 0, 0}, s1 = s0, s2 = s0, s3 = s0;
+  for (; c + 8 * lanes <= d; c += 8 * lanes) {
+    Lanes s[lanes] = {};
     for (std::size_t k = 0; k < taps; ++k) {
-      const Lanes w = {weights[k], weights[k], weights[k], weights[k]};
+      const Lanes w = Lanes{} + weights[k];
       const double* x = rows[k] + c;
-      Lanes x0, x1, x2, x3;
-      std::memcpy(&x0, x, sizeof x0);
-      std::memcpy(&x1, x + 4, sizeof x1);
-      std::memcpy(&x2, x + 8, sizeof x2);
-      std::memcpy(&x3, x + 12, sizeof x3);
-      s0 += w * x0;
-      s1 += w * x1;
-      s2 += w * x2;
-      s3 += w * x3;
+      for (std::size_t l = 0; l < lanes; ++l) {
+        Lanes v;
+        std::memcpy(&v, x + 8 * l, sizeof v);
+        s[l] += w * v;
+      }
     }
-    std::memcpy(out + c, &s0, sizeof s0);
-    std::memcpy(out + c + 4, &s1, sizeof s1);
-    std::memcpy(out + c + 8, &s2, sizeof s2);
-    std::memcpy(out + c + 12, &s3, sizeof s3);
+    std::memcpy(out + c, s, sizeof s);
   }
   for (; c < d; ++c) {
     double sum = 0;
