@@ -125,6 +125,15 @@ Result<MotionAnalysis> analyze_motion(FrameSource& source, const AnalysisOptions
   };
   const bool keep_speeds = !keep.pose_speed_sigmas.empty();
   PoseSpeedRecorder speeds(keep.pose_speed_sigmas, out.points.size(), out.header.frame_time);
+  // Room for the frames the header declares, so that the per-frame tracks are not moved (and
+  // their pages touched again) as they grow. Capped: a header may lie, and reserved memory is
+  // not touched until frames come.
+  if (out.header.declared_frames) {
+    constexpr std::size_t most_reserved = std::size_t{1} << 22;  // 9.7 hours at 120 fps
+    const std::size_t frames = std::min(*out.header.declared_frames, most_reserved);
+    out.gv.reserve(frames);
+    if (keep_speeds) speeds.reserve(frames);
+  }
   if (keep_speeds && first_given) speeds.start_at(first_analysed());
   for (;;) {
     std::size_t wanted = block;

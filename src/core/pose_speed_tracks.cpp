@@ -94,16 +94,26 @@ void PoseSpeedStream::smooth(std::ptrdiff_t i, std::ptrdiff_t n) {
   weighted_sum(window_.data(), kernel_.data(), kernel_.size(), dimension_, out);
 }
 
+namespace {
+
+/// velocity[c] = (b[c] - a[c]) / step, every coordinate at once (a division is correctly
+/// rounded at any width, so every clone gives the same numbers).
+KEYPOSE_VECTOR_CLONES void coordinate_velocities(const double* a, const double* b, double step, std::size_t d,
+                                                 double* __restrict velocity) {
+  for (std::size_t c = 0; c < d; ++c) velocity[c] = (b[c] - a[c]) / step;
+}
+
+}  // namespace
+
 void PoseSpeedStream::speed_of(std::ptrdiff_t f, std::ptrdiff_t n) {
   const std::ptrdiff_t lo = f == 0 ? 0 : f - 1, hi = f + 1 == n ? f : f + 1;
   const double* a = smooth_.data() + static_cast<std::size_t>(lo % 3) * dimension_;
   const double* b = smooth_.data() + static_cast<std::size_t>(hi % 3) * dimension_;
   const double step = static_cast<double>(hi - lo) * frame_time_;
-  double sum = 0.0;
-  for (std::size_t c = 0; c < dimension_; ++c) {
-    const double v = (b[c] - a[c]) / step;
-    sum += v * v;
-  }
+  velocity_.resize(dimension_);
+  coordinate_velocities(a, b, step, dimension_, velocity_.data());
+  double sum = 0.0;  // in coordinate order, as pose_speed() adds them
+  for (double v : velocity_) sum += v * v;
   speed_.push_back(std::sqrt(sum / static_cast<double>(point_count_)));
 }
 
@@ -152,6 +162,11 @@ PoseSpeedRecorder::PoseSpeedRecorder(std::vector<double> sigmas, std::size_t poi
   sigmas.erase(std::unique(sigmas.begin(), sigmas.end()), sigmas.end());
   for (double s : sigmas) streams_.emplace_back(point_count, frame_time, s);
   tracks_.sigmas_seconds = std::move(sigmas);
+}
+
+void PoseSpeedRecorder::reserve(std::size_t frames) {
+  tracks_.sizes.reserve(frames);
+  for (PoseSpeedStream& s : streams_) s.reserve(frames);
 }
 
 void PoseSpeedRecorder::feed(std::span<const double> points) {

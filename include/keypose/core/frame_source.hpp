@@ -31,7 +31,7 @@ struct MotionHeader {
   double frame_time = 0;          ///< Seconds per frame used for all times.
   double frame_time_in_file = 0;  ///< As written in the file (BVH), 0 when the file has none (AMC).
   std::string frame_rate_source;  ///< "file", "--fps" or "default (CMU 120 fps)".
-  std::optional<std::size_t> declared_frames;  ///< BVH `Frames:`; never trusted for allocation.
+  std::optional<std::size_t> declared_frames;  ///< BVH `Frames:`; only a capped hint for reservations.
   int first_frame_number = 0;                  ///< Number the file gives its first frame (AMC counts from 1).
   std::vector<MotionTake> takes;               ///< Every take of a file that holds several; empty for BVH and AMC.
   std::size_t take = 0;                        ///< Which of `takes` this motion is.

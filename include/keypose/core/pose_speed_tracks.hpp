@@ -31,6 +31,8 @@ class PoseSpeedStream {
 
   /// The next centroid-relative pose (3 point_count values).
   void add(std::span<const double> pose);
+  /// Room for the speeds of `poses` poses, so that the track does not move as it grows.
+  void reserve(std::size_t poses) { speed_.reserve(poses); }
   /// The speed of every pose added (length / s), as pose_speed() gives it for the same poses.
   [[nodiscard]] std::vector<double> finish();
 
@@ -54,6 +56,7 @@ class PoseSpeedStream {
   std::vector<const double*> window_;  ///< The raw poses under the kernel, for smooth().
   std::ptrdiff_t smoothed_count_ = 0;
   std::vector<double> speed_;
+  std::vector<double> velocity_;  ///< One pose's coordinate velocities, for speed_of().
 };
 
 /// What the analysis pass keeps of the pose's motion (AnalysisOptions::keep.pose_speed_sigmas).
@@ -79,6 +82,8 @@ class PoseSpeedRecorder {
 
   /// The GV's body points of the next frame (3 point_count values).
   void add(std::span<const double> points);
+  /// Room for `frames` frames (a hint: more may come), so that the tracks do not move as they grow.
+  void reserve(std::size_t frames);
   /// Poses start at frame `first_frame`; frames before it are dropped. Call once.
   void start_at(std::size_t first_frame);
   [[nodiscard]] bool started() const { return started_; }
