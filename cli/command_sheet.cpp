@@ -59,7 +59,9 @@ struct SheetCommand {
     std::vector<std::string> labels;
     std::string what;
     if (truth_file.empty()) {
-      Result<std::vector<Keypose>> extracted = (*method)->extract(a, {});
+      MethodRequest request;
+      request.notes = &warnings;
+      Result<std::vector<Keypose>> extracted = (*method)->extract(a, request);
       if (!extracted) return fail(extracted.error());
       keyposes = std::move(extracted).value();
       what = picture_subtitle(**method, a);

@@ -150,10 +150,16 @@ len(result) is their number, and iterating gives (frame, kind) pairs.)")
           raise_usage("method " + chosen->name() + " needs the body points, and this motion was loaded without them",
                       "load it with keypose.load(path, points=True)");
         }
+        Warnings notes;  // what the method says about its result (an approximation): Python warnings
         Result<std::vector<Keypose>> found = [&] {
           py::gil_scoped_release release;
-          return chosen->extract(source.analysis, {});
+          MethodRequest request;
+          request.notes = &notes;
+          return chosen->extract(source.analysis, request);
         }();
+        for (const Warning& note : notes) {
+          if (PyErr_WarnEx(PyExc_UserWarning, note.to_string().c_str(), 1) != 0) throw py::error_already_set();
+        }
         return Keyposes{self, std::move(chosen), take(std::move(found))};
       },
       py::arg("method") = "gv", py::arg("count") = py::none(),

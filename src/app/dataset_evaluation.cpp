@@ -73,6 +73,7 @@ Result<DatasetEvaluation> evaluate_dataset(const DatasetManifest& manifest,
     trial_tolerance.single_keypose_interval_frames = static_cast<double>(e.frame_count - e.first_frame);
     MethodRequest request;
     request.keypose_count = e.truth.keyposes.size();
+    request.notes = &e.warnings;  // printed with the trial's and recorded in the report
     for (std::size_t s = 0; s < methods.size(); ++s) {
       Result<std::vector<Keypose>> keyposes = methods[s]->extract(*analysis, request);
       if (!keyposes) return std::move(keyposes).error();

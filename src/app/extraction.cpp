@@ -17,8 +17,14 @@ Result<Extraction> extract_keyposes(const std::string& path, const InputSettings
   keep |= also_keep;
   Result<MotionAnalysis> analysis = load_motion(path, input, keep, asf_cache);
   if (!analysis) return std::move(analysis).error();
-  Result<std::vector<Keypose>> keyposes = method.extract(*analysis, {});
+  // What the method says about its result (an approximation) is kept with the analysis'
+  // warnings: printed by the CLI and recorded in every output.
+  Warnings notes;
+  MethodRequest request;
+  request.notes = &notes;
+  Result<std::vector<Keypose>> keyposes = method.extract(*analysis, request);
   if (!keyposes) return std::move(keyposes).error();
+  analysis->warnings.insert(analysis->warnings.end(), notes.begin(), notes.end());
   return Extraction{std::move(analysis).value(), std::move(keyposes).value()};
 }
 

@@ -26,7 +26,9 @@ Result<ViewerContent> make_viewer_content(MotionAnalysis analysis,
     if (Status st = check_truth(*truth, a, out.warnings); !st) return std::move(st).error();
   }
   for (const std::unique_ptr<KeyposeMethod>& method : methods) {
-    Result<std::vector<Keypose>> keyposes = method->extract(a, {});
+    MethodRequest request;
+    request.notes = &out.warnings;
+    Result<std::vector<Keypose>> keyposes = method->extract(a, request);
     if (!keyposes) return std::move(keyposes).error();
     out.keyposes.push_back(std::move(keyposes).value());
   }

@@ -21,6 +21,10 @@ namespace keypose {
 /// many keyposes are wanted, for methods that take a count (uniform sampling, salient poses).
 struct MethodRequest {
   std::optional<std::size_t> keypose_count;
+  /// Where a method says something about its result, such as that it is an approximation and
+  /// how far from the optimum it can be; nullptr = nobody listens. Not for failures (those are
+  /// the Result's error).
+  Warnings* notes = nullptr;
 };
 
 class KeyposeMethod {
