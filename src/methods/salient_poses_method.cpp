@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <queue>
+#include <string>
+#include <utility>
 
 #include "keypose/methods/method_table.hpp"
 #include "keypose/methods/plain_keypose.hpp"
@@ -223,6 +226,318 @@ Selection optimal_keys(const InterpolationErrors& errors, std::size_t k, std::si
 
 }  // namespace
 
+namespace {
+
+// ---- The approximation for long takes: O(n d) memory, no Gram band, no DP tables. ----
+//
+// Notation: S(a, b) = max_{a<i<b} e(a, b, i)^2 (squared, summed over the 3J coordinates), the
+// squared error of the segment between keys a and b.
+//
+// Lemma (sub-segment): if a <= s < e <= b then S(s, e) <= 4 S(a, b), i.e. the error of a
+// sub-segment is at most twice the error of the segment containing it.
+// Proof: let E = sqrt(S(a, b)) and c(i) = p_a + (i - a)/(b - a) (p_b - p_a) the chord of [a, b],
+// affine in time i. ||p_s - c(s)|| <= E and ||p_e - c(e)|| <= E (0 when s = a or e = b). The
+// chord of [s, e] is c'(i) = (1 - u) p_s + u p_e with u = (i - s)/(e - s); as c is affine,
+// c(i) = (1 - u) c(s) + u c(e), so ||c'(i) - c(i)|| <= (1 - u) ||p_s - c(s)|| + u ||p_e - c(e)||
+// <= E for s <= i <= e. Every p_i with s < i < e is within E of c(i), hence within 2E of c'(i).
+//
+// Everything below rests on it:
+// - Upper bound: the greedy cover at threshold T (farthest reach from each key, every segment
+//   checked to be <= T) uses m(T) segments; the least T found with m(T) <= k + 1 (bisection),
+//   with the missing keys added by splitting, is a selection whose error U is evaluated exactly.
+// - Lower bound: windows [s, e] left to right whose interiors (s, e) hold disjoint frames (the
+//   next starts at e - 1), each with S(s, e) > T. When there are c(T) >= k + 1 of them, k
+//   interior keys leave some window with no key strictly inside; that window lies in one
+//   segment [a, b] of the selection (a the last key <= s, b the first >= e), so S(a, b) >=
+//   S(s, e) / 4 > T / 4. Hence optimum^2 > T / 4 for every T with c(T) >= k + 1 (LB = sqrt(T / 4)).
+// - Fewest keys for a bound B: windows with S > 4 B^2 J each need a key strictly inside (any
+//   segment containing one has error > B), so at least c(4 B^2 J) interior keys.
+//
+// A second certificate, the least-squares line fit in time over a window (its RMS residual is
+// at most the max residual of any affine-in-time curve, the chord of the containing segment
+// included), was weighed and left out: for smooth motion (a parabola between keys) its RMS is
+// 0.30 of the chord's max error, below the 0.5 the lemma gives.
+
+/// Segment errors from the poses themselves: O(d) per pose, nothing stored.
+class DirectErrors {
+ public:
+  explicit DirectErrors(const PoseTrajectory& t)
+      : p_(t.coordinates.data()), n_(t.pose_count), d_(t.dimension()), chord_(t.dimension()) {}
+  [[nodiscard]] std::size_t pose_count() const { return n_; }
+
+  /// S(a, b) when it is at most `cap`; otherwise some value above cap (the scan stops at the
+  /// first pose found above it). Poses spread over the segment are looked at first, then every
+  /// 16th, then all: a segment over the cap is usually found out after a few poses.
+  double segment(std::size_t a, std::size_t b, double cap) const {
+    if (b < a + 2) return 0;
+    const double* pa = p_ + a * d_;
+    const double* pb = p_ + b * d_;
+    for (std::size_t c = 0; c < d_; ++c) chord_[c] = pb[c] - pa[c];
+    const std::size_t length = b - a;
+    const double inv = 1.0 / static_cast<double>(length);
+    double largest = 0;
+    auto look = [&](std::size_t i) {
+      largest = std::max(largest, term(pa, i, static_cast<double>(i - a) * inv));
+      return largest > cap;
+    };
+    if (length > 8) {
+      for (std::size_t eighths : {4, 2, 6, 1, 3, 5, 7})
+        if (look(a + length * eighths / 8)) return largest;
+    }
+    if (length > 64) {
+      for (std::size_t i = a + 16; i < b; i += 16)
+        if (look(i)) return largest;
+    }
+    for (std::size_t start = a + 1; start < b; start += 16) {
+      const std::size_t stop = std::min(b, start + 16);
+      for (std::size_t i = start; i < stop; ++i)
+        largest = std::max(largest, term(pa, i, static_cast<double>(i - a) * inv));
+      if (largest > cap) return largest;
+    }
+    return largest;
+  }
+
+  /// The pose farthest from the chord of [a, b] (a + 1 when b = a + 1).
+  std::size_t farthest(std::size_t a, std::size_t b) const {
+    std::size_t arg = a + 1;
+    if (b < a + 2) return arg;
+    const double* pa = p_ + a * d_;
+    const double* pb = p_ + b * d_;
+    for (std::size_t c = 0; c < d_; ++c) chord_[c] = pb[c] - pa[c];
+    const double inv = 1.0 / static_cast<double>(b - a);
+    double largest = -1;
+    for (std::size_t i = a + 1; i < b; ++i) {
+      const double v = term(pa, i, static_cast<double>(i - a) * inv);
+      if (v > largest) {
+        largest = v;
+        arg = i;
+      }
+    }
+    return arg;
+  }
+
+ private:
+  double term(const double* pa, std::size_t i, double t) const {
+    const double* pi = p_ + i * d_;
+    double sum = 0;
+    for (std::size_t c = 0; c < d_; ++c) {
+      const double r = pi[c] - pa[c] - t * chord_[c];
+      sum += r * r;
+    }
+    return sum;
+  }
+  const double* p_;
+  std::size_t n_, d_;
+  mutable std::vector<double> chord_;  ///< p_b - p_a of the segment being scanned.
+};
+
+/// The greedy cover at squared threshold `cap`: from each key the farthest end (exponential,
+/// then binary search; b = a + 1 always qualifies) whose segment is within cap and at most
+/// `width` frames. The keys after 0, ending with n - 1; empty when more than `limit` segments
+/// would be needed.
+std::vector<std::size_t> greedy_cover(const DirectErrors& e, double cap, std::size_t width, std::size_t limit) {
+  const std::size_t last = e.pose_count() - 1;
+  std::vector<std::size_t> ends;
+  std::size_t a = 0;
+  while (a < last) {
+    if (ends.size() == limit) return {};
+    const std::size_t reach = std::min(last, a + width);
+    std::size_t good = a + 1, bad = reach + 1;
+    for (std::size_t step = 2; good < reach; step *= 2) {
+      const std::size_t b = std::min(reach, a + step);
+      if (e.segment(a, b, cap) <= cap) {
+        good = b;
+      } else {
+        bad = b;
+        break;
+      }
+    }
+    while (bad - good > 1) {
+      const std::size_t mid = good + (bad - good) / 2;
+      if (e.segment(a, mid, cap) <= cap) {
+        good = mid;
+      } else {
+        bad = mid;
+      }
+    }
+    ends.push_back(good);
+    a = good;
+  }
+  return ends;
+}
+
+/// The windows of the lower bound at squared threshold `cap`: left to right, each a short
+/// [s, e] with S(s, e) > cap (exponential, then binary search for a shorter one), the next one
+/// starting at e - 1, so that their interiors (the frames strictly inside) are disjoint and
+/// each needs a key of its own. Stops counting at `limit`.
+std::size_t certificate_windows(const DirectErrors& e, double cap, std::size_t limit) {
+  const std::size_t last = e.pose_count() - 1;
+  std::size_t count = 0, s = 0;
+  while (count < limit && s + 2 <= last) {
+    std::size_t within = s + 1, over = 0;  // S(s, within) <= cap (b = s + 1: 0); S(s, over) > cap
+    for (std::size_t step = 2;; step *= 2) {
+      const std::size_t b = std::min(last, s + step);
+      if (e.segment(s, b, cap) > cap) {
+        over = b;
+        break;
+      }
+      within = b;
+      if (b == last) break;
+    }
+    if (over == 0) break;  // no window from s exceeds cap
+    while (over - within > 1) {
+      const std::size_t mid = within + (over - within) / 2;
+      if (e.segment(s, mid, cap) > cap) {
+        over = mid;
+      } else {
+        within = mid;
+      }
+    }
+    ++count;
+    s = over - 1;  // the next window's interior starts at `over`: the interiors are disjoint
+  }
+  return count;
+}
+
+double cover_objective(const DirectErrors& e, const std::vector<std::size_t>& ends) {
+  double worst = 0;
+  std::size_t a = 0;
+  for (std::size_t b : ends) {
+    worst = std::max(worst, e.segment(a, b, infinity));
+    a = b;
+  }
+  return worst;
+}
+
+/// Adds keys to a cover (ends after 0, ending with n - 1) until it has `segments` segments:
+/// each time the segment with the largest error (at least 2 frames long) is split at the
+/// candidate, among its farthest pose and seven evenly spread ones, that minimises the larger
+/// of the two new errors.
+void split_to(const DirectErrors& e, std::vector<std::size_t>& ends, std::size_t segments) {
+  struct Piece {
+    double error;
+    std::size_t a, b;
+    bool operator<(const Piece& o) const { return error < o.error; }
+  };
+  std::priority_queue<Piece> queue;
+  std::size_t from = 0;
+  for (std::size_t b : ends) {
+    queue.push({e.segment(from, b, infinity), from, b});
+    from = b;
+  }
+  std::size_t count = ends.size();
+  std::vector<std::size_t> out;
+  while (count < segments && !queue.empty()) {
+    const Piece piece = queue.top();
+    queue.pop();
+    if (piece.b < piece.a + 2) {  // a unit segment cannot be split
+      out.push_back(piece.b);
+      continue;
+    }
+    std::vector<std::size_t> candidates = {e.farthest(piece.a, piece.b)};
+    for (std::size_t m = 1; m <= 7; ++m) candidates.push_back(piece.a + (piece.b - piece.a) * m / 8);
+    double best = infinity;
+    std::size_t split = candidates.front();
+    for (std::size_t x : candidates) {
+      if (x <= piece.a || x >= piece.b) continue;
+      const double worse = std::max(e.segment(piece.a, x, best), e.segment(x, piece.b, best));
+      if (worse < best) {
+        best = worse;
+        split = x;
+      }
+    }
+    queue.push({e.segment(piece.a, split, infinity), piece.a, split});
+    queue.push({e.segment(split, piece.b, infinity), split, piece.b});
+    ++count;
+  }
+  for (; !queue.empty(); queue.pop()) out.push_back(queue.top().b);
+  std::sort(out.begin(), out.end());
+  ends = std::move(out);
+}
+
+/// Geometric bisection between lo (does not hold) and hi (holds) down to hi / lo <= 1 +
+/// precision; the last {lo, hi}.
+template <class Holds>
+std::pair<double, double> bisect(double lo, double hi, double precision, Holds holds) {
+  while (lo > 0 && hi > lo * (1 + precision)) {
+    const double mid = std::sqrt(lo * hi);
+    if (holds(mid)) {
+      hi = mid;
+    } else {
+      lo = mid;
+    }
+  }
+  return {lo, hi};
+}
+
+constexpr double cover_precision = 1e-4;
+constexpr double certificate_precision = 1e-3;
+
+/// The approximate selection of k interior keys with its certified lower bound.
+SalientSelection approximate_salient_poses(const PoseTrajectory& trajectory, std::size_t k, std::size_t width) {
+  const DirectErrors e(trajectory);
+  const std::size_t n = trajectory.pose_count;
+  const std::size_t segments = k + 1;
+  // A feasible threshold: that of even spacing, raised until the greedy cover meets it.
+  std::vector<std::size_t> ends = evenly_spaced_keys(n, k);
+  ends.push_back(n - 1);
+  double hi = cover_objective(e, ends);
+  ends = greedy_cover(e, hi, width, segments);
+  if (ends.empty()) hi = std::max(hi, 1e-9 * e.segment(0, n - 1, infinity));
+  while (ends.empty()) {
+    hi *= 2;
+    ends = greedy_cover(e, hi, width, segments);
+  }
+  // The lower bound: the largest threshold (squared) with k + 1 windows above it. 4 hi has
+  // none (optimum^2 <= hi), so it is looked for below.
+  double certified = 0;  // c(certified) >= k + 1, checked
+  {
+    auto too_few = [&](double t) { return certificate_windows(e, t, segments) < segments; };
+    double lo = 4 * hi;
+    while (lo > 1e-12 * hi && too_few(lo)) lo /= 8;
+    if (lo > 1e-12 * hi) certified = bisect(lo, std::min(4 * hi, 8 * lo), certificate_precision, too_few).first;
+  }
+  const double lower = certified / 4;  // optimum^2 > lower
+  // The upper bound: the least threshold whose greedy cover needs at most k + 1 segments.
+  if (lower < hi) {
+    bisect(std::max(lower, 1e-24 * hi), hi, cover_precision, [&](double t) {
+      std::vector<std::size_t> c = greedy_cover(e, t, width, segments);
+      if (c.empty()) return false;
+      ends = std::move(c);
+      return true;
+    });
+  }
+  if (ends.size() < segments) split_to(e, ends, segments);
+  SalientSelection out;
+  out.keys.assign(ends.begin(), ends.end() - 1);
+  out.squared_objective = cover_objective(e, ends);
+  const double j = static_cast<double>(trajectory.point_count);
+  out.max_error = std::sqrt(out.squared_objective / j);
+  out.exact = false;
+  out.lower_bound = std::min(out.max_error, std::sqrt(lower / j));
+  return out;
+}
+/// 8 bytes per Gram band entry and 8 + 4 per key and frame in the DP's tables.
+double exact_table_bytes(std::size_t n, std::size_t k, std::size_t width) {
+  return 8.0 * static_cast<double>(n) * static_cast<double>(width + 1) +
+         12.0 * static_cast<double>(k + 2) * static_cast<double>(n);
+}
+
+bool use_exact(const SalientOptions& options, double bytes) {
+  switch (options.exactness) {
+    case SalientExactness::always: return true;
+    case SalientExactness::never: return false;
+    case SalientExactness::automatic: break;
+  }
+  return bytes <= options.exact_budget_bytes;
+}
+
+std::size_t segment_width(std::size_t n, const SalientOptions& options) {
+  return options.max_segment == 0 ? n - 1 : std::min(options.max_segment, n - 1);
+}
+
+}  // namespace
+
 Result<SalientSelection> select_salient_poses(const PoseTrajectory& trajectory, std::size_t k,
                                               const SalientOptions& options) {
   const std::size_t n = trajectory.pose_count;
@@ -230,15 +545,18 @@ Result<SalientSelection> select_salient_poses(const PoseTrajectory& trajectory, 
     return usage_error("salient: " + std::to_string(k) + " interior keys asked of " + std::to_string(n) + " frames",
                        "at most the number of kept frames minus the two fixed ends");
   }
-  const std::size_t width = options.max_segment == 0 ? n - 1 : std::min(options.max_segment, n - 1);
+  const std::size_t width = segment_width(n, options);
   if ((k + 1) * width < n - 1) {
     return usage_error("salient: " + std::to_string(k) + " keys cannot keep every segment of " + std::to_string(n) +
                            " frames within " + std::to_string(width) + " frames",
                        "raise max_segment or count");
   }
-  // The Gram band (8 bytes an entry) and the DP's tables (8 + 4 bytes per key and frame).
-  const double bytes = 8.0 * static_cast<double>(n) * static_cast<double>(width + 1) +
-                       12.0 * static_cast<double>(k + 2) * static_cast<double>(n);
+  const double bytes = exact_table_bytes(n, k, width);
+  if (!use_exact(options, bytes)) {
+    SalientSelection out = approximate_salient_poses(trajectory, k, width);
+    out.exact_bytes = bytes;
+    return out;
+  }
   if (bytes > static_cast<double>(max_table_bytes)) {
     return usage_error("salient: " + std::to_string(n) + " frames and " + std::to_string(k) + " keys need " +
                            std::to_string(static_cast<long long>(bytes / 1e6)) + " MB, more than " +
@@ -263,25 +581,62 @@ Result<SalientSelection> select_salient_poses(const PoseTrajectory& trajectory, 
   out.keys = best.keys;
   out.squared_objective = best.squared_objective;
   out.max_error = std::sqrt(out.squared_objective / static_cast<double>(trajectory.point_count));
+  out.lower_bound = out.max_error;
+  out.exact_bytes = bytes;
   return out;
 }
 
+namespace {
+
+std::size_t fewest_possible_keys(const PoseTrajectory& trajectory, double max_error) {
+  if (trajectory.pose_count < 3) return 0;
+  const double cap = max_error * max_error * static_cast<double>(trajectory.point_count);
+  // Windows whose error exceeds twice the bound each need a key strictly inside. The margin
+  // keeps the count valid for the exact DP's own (Gram) rounding of the same errors.
+  return certificate_windows(DirectErrors(trajectory), 4 * cap * (1 + 1e-9), trajectory.pose_count);
+}
+
+}  // namespace
+
 Result<SalientSelection> fewest_salient_poses(const PoseTrajectory& trajectory, double max_error,
                                               const SalientOptions& options) {
-  // The optimum does not always shrink when a key is added (the chords move), so every k is
-  // tried in turn, from the fewest that max_segment allows, up to the first that meets the bound.
   const std::size_t n = trajectory.pose_count;
   std::size_t k = 1;
   if (n >= 2 && options.max_segment > 0) {
     const std::size_t width = std::min(options.max_segment, n - 1);
     k = std::max<std::size_t>(1, (n - 1 + width - 1) / width - 1);  // (k + 1) width >= n - 1
   }
-  Result<SalientSelection> last = select_salient_poses(trajectory, k, options);
+  const std::size_t fewest = fewest_possible_keys(trajectory, max_error);
+  SalientOptions exact = options;  // every k of the loop below exact, once it is decided
+  exact.exactness = SalientExactness::always;
+  if (n >= 3) k = std::max(k, std::min(fewest, n - 2));
+  const std::size_t width = n >= 2 ? segment_width(n, options) : 0;
+  if (n >= 3 && !use_exact(options, exact_table_bytes(n, k, width))) {
+    // The greedy cover at the bound: every segment within it, as few segments as the greedy
+    // reach gives, at least one interior key.
+    const DirectErrors e(trajectory);
+    const double cap = max_error * max_error * static_cast<double>(trajectory.point_count);
+    std::vector<std::size_t> ends = greedy_cover(e, cap, width, n);
+    if (ends.size() < 2) split_to(e, ends, 2);
+    SalientSelection out;
+    out.keys.assign(ends.begin(), ends.end() - 1);
+    out.squared_objective = cover_objective(e, ends);
+    out.max_error = std::sqrt(out.squared_objective / static_cast<double>(trajectory.point_count));
+    out.exact = false;
+    out.fewest_possible = std::max(fewest, k);
+    out.exact_bytes = exact_table_bytes(n, out.keys.size(), width);
+    return out;
+  }
+  // The optimum does not always shrink when a key is added (the chords move), so every k is
+  // tried in turn, from the fewest that max_segment and the windows above allow (no fewer keys
+  // can meet the bound), up to the first that meets the bound.
+  Result<SalientSelection> last = select_salient_poses(trajectory, k, exact);
   while (last && last->max_error > max_error && k + 2 < n) {
-    Result<SalientSelection> next = select_salient_poses(trajectory, ++k, options);
+    Result<SalientSelection> next = select_salient_poses(trajectory, ++k, exact);
     if (!next) return next;
     last = std::move(next);
   }
+  if (last) last->fewest_possible = std::max(fewest, std::size_t{1});
   return last;
 }
 
@@ -309,6 +664,13 @@ const MethodTable<S>& table() {
           number<S>("max_segment", &S::max_segment_seconds, at_least(0), "max_segment_s",
                     "longest gap between neighbouring keys, seconds (0 = none)"),
           flag<S>("ends", &S::report_ends, "report_ends", "also report the first and last kept frames (fixed keys)"),
+          choice<S>("exact", &S::exactness,
+                    {{"auto", SalientExactness::automatic},
+                     {"always", SalientExactness::always},
+                     {"never", SalientExactness::never}},
+                    "exact",
+                    "auto: the exact optimum when its tables fit 64 MiB, else an approximation that says how far "
+                    "from it it can be; always: exact or refused; never: always the approximation"),
           recorded<S>("objective",
                       "min over count interior keys (ends fixed) of the max RMS point distance from "
                       "time-linear interpolation"),
@@ -323,6 +685,33 @@ const MethodTable<S>& table() {
         return {};
       }};
   return table;
+}
+
+}  // namespace
+
+namespace {
+
+std::string three_digits(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
+}
+
+std::string approximation_note(const PoseTrajectory& trajectory, std::optional<std::size_t> k,
+                               const SalientSelection& s) {
+  const std::string frames = std::to_string(trajectory.pose_count) + " frames";
+  const std::string keys = std::to_string(s.keys.size()) + " keys";
+  const std::string mb = std::to_string(static_cast<long long>(std::ceil(s.exact_bytes / (1024.0 * 1024.0)))) + " MiB";
+  if (k) {
+    std::string note = "salient: " + frames + " and " + keys + " need " + mb +
+                       " for the exact optimum; approximate selection: max error " + three_digits(s.max_error) +
+                       ", and no " + keys + " do better than " + three_digits(s.lower_bound);
+    if (s.lower_bound > 0) note += " (within " + three_digits(s.max_error / s.lower_bound) + "x of the optimum)";
+    return note + "; exact=always for the optimum";
+  }
+  return "salient: " + frames + " need about " + mb + " for the exact fewest keys; approximate selection: " + keys +
+         " keep every pose within " + three_digits(s.max_error) + " of the interpolation, and no fewer than " +
+         std::to_string(s.fewest_possible) + " keys can; exact=always for the fewest";
 }
 
 }  // namespace
@@ -348,6 +737,7 @@ Result<std::vector<Keypose>> SalientPosesMethod::extract(const MotionAnalysis& a
   Result<PoseTrajectory> trajectory = pose_trajectory(analysis, "salient");
   if (!trajectory) return std::move(trajectory).error();
   SalientOptions options;
+  options.exactness = settings_.exactness;
   if (settings_.max_segment_seconds > 0) {
     options.max_segment = std::max<std::size_t>(
         1, static_cast<std::size_t>(std::floor(settings_.max_segment_seconds / analysis.header.frame_time)));
@@ -356,6 +746,11 @@ Result<std::vector<Keypose>> SalientPosesMethod::extract(const MotionAnalysis& a
       k ? select_salient_poses(*trajectory, *k, options)
         : fewest_salient_poses(*trajectory, *settings_.error_fraction * pose_spread(*trajectory), options);
   if (!selection) return std::move(selection).error();
+  if (!selection->exact && request.notes != nullptr) {
+    Warning note;
+    note.message = approximation_note(*trajectory, k, *selection);
+    request.notes->push_back(std::move(note));
+  }
   std::vector<Keypose> out;
   const std::size_t first = trajectory->first_frame;
   if (settings_.report_ends) out.push_back(plain_keypose(analysis, first));

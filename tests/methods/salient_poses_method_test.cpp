@@ -2,13 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
+#include <string>
 
 #include <gtest/gtest.h>
 
 #include "keypose/methods/curve_simplification_method.hpp"
+#include "keypose/readers/motion_file.hpp"
 #include "methods/synthetic_motion.hpp"
+#include "test_support.hpp"
 
 namespace keypose {
 namespace {
@@ -305,6 +309,235 @@ TEST(SalientPosesMethod, RefusesBadParametersAndAMissingCount) {
   auto both = make_method("salient:count=2,error=0.5");
   ASSERT_FALSE(both.ok());
   EXPECT_EQ(both.error().kind, ErrorKind::bad_usage);
+}
+
+// ---- The approximation (exact=never, and automatic above the memory budget) ----
+
+/// Frames [first, first + count) of a bundled CMU take as a trajectory (real motion).
+PoseTrajectory cmu_trajectory(const std::string& name, std::size_t first, std::size_t count) {
+  Warnings warnings;
+  auto source = open_motion((test::cmu_dir() / name).string(), {}, warnings);
+  EXPECT_TRUE(source.ok()) << name;
+  AnalysisOptions options;
+  options.keep.body_points = true;
+  auto analysis = analyze_motion(**source, options);
+  EXPECT_TRUE(analysis.ok()) << name;
+  Result<PoseTrajectory> whole = pose_trajectory(*analysis, "test");
+  EXPECT_TRUE(whole.ok()) << name;
+  PoseTrajectory t;
+  t.point_count = whole->point_count;
+  t.pose_count = std::min(count, whole->pose_count - first);
+  const std::size_t d = whole->dimension();
+  t.coordinates.assign(whole->coordinates.begin() + static_cast<std::ptrdiff_t>(first * d),
+                       whole->coordinates.begin() + static_cast<std::ptrdiff_t>((first + t.pose_count) * d));
+  return t;
+}
+
+/// The largest RMS point distance of any pose from its segment's chord, computed directly.
+double direct_objective(const PoseTrajectory& t, const std::vector<std::size_t>& keys) {
+  std::vector<std::size_t> all = {0};
+  all.insert(all.end(), keys.begin(), keys.end());
+  all.push_back(t.pose_count - 1);
+  double worst = 0;
+  for (std::size_t s = 0; s + 1 < all.size(); ++s)
+    for (std::size_t i = all[s] + 1; i < all[s + 1]; ++i)
+      worst = std::max(worst, chord_distance(t, all[s], all[s + 1], i, ChordDistance::time));
+  return worst;
+}
+
+bool valid_keys(const std::vector<std::size_t>& keys, std::size_t n) {
+  for (std::size_t m = 0; m < keys.size(); ++m) {
+    if (keys[m] < 1 || keys[m] > n - 2) return false;
+    if (m > 0 && keys[m] <= keys[m - 1]) return false;
+  }
+  return true;
+}
+
+SalientOptions with(SalientExactness exactness) {
+  SalientOptions o;
+  o.exactness = exactness;
+  return o;
+}
+
+struct Take {
+  std::string file;
+  std::size_t first, count;
+};
+const std::vector<Take>& real_takes() {
+  static const std::vector<Take> takes = {
+      {"124_01.amc", 100, 400}, {"124_02.amc", 300, 500}, {"07_01.amc", 0, 300}, {"93_04.amc", 0, 400}};
+  return takes;
+}
+
+// Measured on these takes and k: U / OPT at most 1.11, U / LB at most 2.3; a bound of 1.5 on
+// U / OPT leaves a margin and still fails a cover that is merely feasible (even spacing is 2-6x).
+constexpr double approximation_factor = 1.5;
+
+TEST(ApproximateSalientPoses, BracketsTheOptimumOnRealTakes) {
+  double worst_ratio = 0, worst_gap = 0;
+  for (const Take& take : real_takes()) {
+    const PoseTrajectory t = cmu_trajectory(take.file, take.first, take.count);
+    for (std::size_t k : {2, 5, 10, 20}) {
+      const auto exact = select_salient_poses(t, k, with(SalientExactness::always));
+      const auto approx = select_salient_poses(t, k, with(SalientExactness::never));
+      ASSERT_TRUE(exact.ok() && approx.ok());
+      EXPECT_TRUE(exact->exact);
+      EXPECT_FALSE(approx->exact);
+      ASSERT_EQ(approx->keys.size(), k);
+      EXPECT_TRUE(valid_keys(approx->keys, t.pose_count));
+      const double opt = exact->max_error;
+      // The reported error is the selection's own, and the bound holds.
+      EXPECT_NEAR(approx->max_error, direct_objective(t, approx->keys), 1e-9 * opt);
+      EXPECT_LE(approx->lower_bound, opt * (1 + 1e-9)) << take.file << " k " << k;
+      EXPECT_GE(approx->max_error, opt * (1 - 1e-9)) << take.file << " k " << k;
+      EXPECT_LE(approx->max_error, approximation_factor * opt) << take.file << " k " << k;
+      EXPECT_GT(approx->lower_bound, 0);
+      worst_ratio = std::max(worst_ratio, approx->max_error / opt);
+      worst_gap = std::max(worst_gap, approx->max_error / approx->lower_bound);
+    }
+  }
+  std::printf("real takes: U/OPT at most %.3f, U/LB at most %.3f\n", worst_ratio, worst_gap);
+  // Nothing proves the certificate within a factor of the optimum; measured, it stays near 2.
+  EXPECT_LE(worst_gap, 3.0);
+}
+
+TEST(ApproximateSalientPoses, BracketsTheOptimumOnRandomWalks) {
+  std::mt19937 rng(21);
+  for (int trial = 0; trial < 12; ++trial) {
+    const PoseTrajectory t = random_walk(rng, 60 + 20 * trial, 1 + trial % 16, 0);
+    for (std::size_t k : {1, 3, 9}) {
+      const auto exact = select_salient_poses(t, k, with(SalientExactness::always));
+      const auto approx = select_salient_poses(t, k, with(SalientExactness::never));
+      ASSERT_TRUE(exact.ok() && approx.ok());
+      ASSERT_EQ(approx->keys.size(), k);
+      EXPECT_TRUE(valid_keys(approx->keys, t.pose_count));
+      EXPECT_LE(approx->lower_bound, exact->max_error * (1 + 1e-9)) << trial << " " << k;
+      EXPECT_GE(approx->max_error, exact->max_error * (1 - 1e-9)) << trial << " " << k;
+      EXPECT_LE(approx->max_error, 2 * exact->max_error) << trial << " " << k;
+    }
+  }
+}
+
+TEST(ApproximateSalientPoses, FindsTheBreakpointsOfAPiecewiseLinearTrajectory) {
+  std::mt19937 rng(4);
+  std::normal_distribution<double> n(0, 10);
+  const std::vector<std::size_t> breaks = {0, 17, 40, 41, 77, 100};
+  std::vector<std::vector<double>> vertices(breaks.size(), std::vector<double>(48));
+  for (auto& v : vertices)
+    for (double& c : v) c = n(rng);
+  const PoseTrajectory t = test::raw_trajectory(test::piecewise_linear(vertices, breaks));
+  const auto s = select_salient_poses(t, 4, with(SalientExactness::never));
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(s->keys, (std::vector<std::size_t>{17, 40, 41, 77}));
+  EXPECT_LT(s->max_error, 1e-5);
+  // Fewer keys cannot: the certificate proves it (windows around the corners, those at 40 and
+  // 41 included, as window interiors are disjoint).
+  for (std::size_t k : {1, 2, 3}) {
+    const auto fewer = select_salient_poses(t, k, with(SalientExactness::never));
+    ASSERT_TRUE(fewer.ok());
+    EXPECT_GT(fewer->lower_bound, 0.1) << k;
+    EXPECT_LE(fewer->lower_bound, select_salient_poses(t, k)->max_error * (1 + 1e-9)) << k;
+  }
+}
+
+/// The fewest keys as the method defined them before the window bound: k = 1, 2, ... in turn.
+Result<SalientSelection> fewest_by_trying_every_count(const PoseTrajectory& t, double bound) {
+  Result<SalientSelection> last = select_salient_poses(t, 1, with(SalientExactness::always));
+  for (std::size_t k = 2; last && last->max_error > bound && k + 1 < t.pose_count; ++k)
+    last = select_salient_poses(t, k, with(SalientExactness::always));
+  return last;
+}
+
+TEST(FewestSalientPoses, StartingAtTheWindowBoundChangesNothingAndTheCoverMeetsTheBound) {
+  int checked = 0;
+  for (const Take& take : real_takes()) {
+    const PoseTrajectory t = cmu_trajectory(take.file, take.first, take.count / 2);
+    const double spread = pose_spread(t);
+    for (double fraction : {0.02, 0.05, 0.1, 0.3}) {
+      const double bound = fraction * spread;
+      const auto reference = fewest_by_trying_every_count(t, bound);
+      const auto exact = fewest_salient_poses(t, bound, with(SalientExactness::always));
+      const auto approx = fewest_salient_poses(t, bound, with(SalientExactness::never));
+      ASSERT_TRUE(reference.ok() && exact.ok() && approx.ok());
+      EXPECT_EQ(exact->keys, reference->keys) << take.file << " " << fraction;
+      EXPECT_EQ(exact->squared_objective, reference->squared_objective);
+      // The window bound is a true lower bound on the fewest keys (when the bound is met).
+      if (reference->max_error <= bound) {
+        EXPECT_LE(exact->fewest_possible, reference->keys.size()) << take.file << " " << fraction;
+        EXPECT_LE(approx->fewest_possible, reference->keys.size()) << take.file << " " << fraction;
+      }
+      // The greedy cover: every segment within the bound, checked directly, and no fewer keys
+      // than any selection within it needs.
+      EXPECT_FALSE(approx->exact);
+      EXPECT_TRUE(valid_keys(approx->keys, t.pose_count));
+      EXPECT_LE(direct_objective(t, approx->keys), bound * (1 + 1e-12)) << take.file << " " << fraction;
+      EXPECT_GE(approx->keys.size(), approx->fewest_possible);
+      EXPECT_GE(approx->keys.size(), 1u);
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 16);
+}
+
+/// A long take from real frames: a bundled take played forwards and backwards in turn.
+MotionAnalysis long_real_analysis(std::size_t frames) {
+  const PoseTrajectory real = cmu_trajectory("124_02.amc", 0, 100000);
+  const std::size_t period = 2 * (real.pose_count - 1);
+  std::vector<test::Pose> poses;
+  poses.reserve(frames);
+  for (std::size_t f = 0; f < frames; ++f) {
+    const std::size_t phase = f % period;
+    const std::size_t i = phase < real.pose_count ? phase : period - phase;
+    const auto p = real.pose(i);
+    poses.emplace_back(p.begin(), p.end());
+  }
+  return test::synthetic_analysis(poses, 1.0 / 120);
+}
+
+TEST(SalientPosesMethod, ALongTakeIsApproximatedAndSaysSo) {
+  const MotionAnalysis a = long_real_analysis(20000);
+  auto m = make_method("salient:count=150");
+  ASSERT_TRUE(m.ok());
+  EXPECT_EQ((*m)->settings()["exact"], "auto");
+  Warnings notes;
+  MethodRequest request;
+  request.notes = &notes;
+  const auto k = (*m)->extract(a, request);
+  ASSERT_TRUE(k.ok()) << k.error().to_string();
+  EXPECT_EQ(k->size(), 150u);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].message.find("20000 frames and 150 keys need"), std::string::npos) << notes[0].message;
+  EXPECT_NE(notes[0].message.find("of the optimum"), std::string::npos) << notes[0].message;
+  // Without a listener it still works; exact=always refuses as before.
+  EXPECT_TRUE((*m)->extract(a, {}).ok());
+  const auto refused = (*make_method("salient:count=150,exact=always"))->extract(a, {});
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("MB, more than 240 MB"), std::string::npos);
+  // The error mode too.
+  Warnings error_notes;
+  request.notes = &error_notes;
+  const auto bounded = (*make_method("salient:error=0.1"))->extract(a, request);
+  ASSERT_TRUE(bounded.ok());
+  EXPECT_GE(bounded->size(), 1u);
+  ASSERT_EQ(error_notes.size(), 1u);
+  EXPECT_NE(error_notes[0].message.find("no fewer than"), std::string::npos) << error_notes[0].message;
+}
+
+TEST(SalientPosesMethod, ShortTakesStayExactAndSayNothing) {
+  const MotionAnalysis a = long_real_analysis(1500);
+  Warnings notes;
+  MethodRequest request;
+  request.notes = &notes;
+  const auto automatic = (*make_method("salient:count=12"))->extract(a, request);
+  const auto always = (*make_method("salient:count=12,exact=always"))->extract(a, {});
+  ASSERT_TRUE(automatic.ok() && always.ok());
+  EXPECT_TRUE(notes.empty());
+  ASSERT_EQ(automatic->size(), always->size());
+  for (std::size_t i = 0; i < automatic->size(); ++i) EXPECT_EQ((*automatic)[i].frame, (*always)[i].frame);
+  const auto never = (*make_method("salient:count=12,exact=never"))->extract(a, request);
+  ASSERT_TRUE(never.ok());
+  EXPECT_EQ(never->size(), 12u);
+  EXPECT_EQ(notes.size(), 1u);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // Salient poses (Roberts, Lewis, Anjyo, Seo and Cheung 2019, "Optimal and interactive keyframe
 // selection for motion capture"): the k keys that minimise the largest distance of any pose
 // from the time-linear interpolation between its two neighbouring keys, found exactly by
-// dynamic programming.
+// dynamic programming when its tables fit a memory budget, and otherwise (long takes) by an
+// approximation with a certified bound on how far it can be from the optimum.
 //
 // The first and last kept frames are fixed keys: interpolation needs them, and they are keys
 // whatever the motion does. The method places k further (interior) keys and by default reports
@@ -16,6 +17,13 @@
 // O(1) per term, so all segment errors cost O(n W^2 / 2) for n poses and segments of at most W
 // frames, instead of O(n W^2 d). Segments that cannot be part of an optimal selection are cut
 // short (see SalientOptions::prune), which leaves the result unchanged.
+//
+// The exact DP needs the Gram band (8 n W bytes) and its tables (12 n k bytes): quadratic in
+// the take's length without max_segment. Above SalientOptions::exact_budget_bytes (64 MiB,
+// about 2,900 frames; every take of the paper's evaluation is below it) the selection is
+// approximated in O(n d) memory: a greedy cover (salient_poses_method.cpp) gives an upper bound
+// U, a set of disjoint windows a certified lower bound LB <= optimum, and the result says both
+// (SalientSelection::exact, lower_bound), so the caller can say how far from the optimum it is.
 #pragma once
 
 #include <cstddef>
@@ -64,6 +72,13 @@ class InterpolationErrors {
   std::vector<double> diagonal_;  ///< <p_i, p_i>, contiguous for the inner loop.
 };
 
+/// When select_salient_poses() and fewest_salient_poses() solve exactly.
+enum class SalientExactness {
+  automatic,  ///< Exact when the DP's tables fit SalientOptions::exact_budget_bytes, else approximate.
+  always,     ///< Exact, or refused when the tables would need more than 240 MB.
+  never,      ///< Always approximate (for comparisons and tests).
+};
+
 struct SalientOptions {
   /// Longest segment between neighbouring keys, in frames; 0 = no limit. A limit bounds time
   /// (O(n W^2)) and memory (O(n W)) and makes the result optimal among selections that obey it.
@@ -73,25 +88,41 @@ struct SalientOptions {
   /// short segments). Exact: such a segment is in no optimal selection. false only for tests
   /// that check exactly that.
   bool prune = true;
+  SalientExactness exactness = SalientExactness::automatic;
+  /// automatic: the largest Gram band plus DP tables solved exactly, bytes.
+  double exact_budget_bytes = 64.0 * 1024 * 1024;
 };
 
 struct SalientSelection {
   std::vector<std::size_t> keys;  ///< The k interior keys, ascending trajectory indices (0 and n-1 are the fixed ends).
   double max_error = 0;  ///< The minimised objective: largest e(a, b, i) / sqrt(J) (RMS point distance, length).
   double squared_objective = 0;  ///< The same before the root: largest e(a, b, i)^2 summed over coordinates.
+  /// True when keys are the optimum. False when approximated: then max_error is the selection's
+  /// own (evaluated exactly), and no selection of as many keys does better than lower_bound.
+  bool exact = true;
+  /// Count mode: no k interior keys keep every pose within less than this (RMS point distance);
+  /// max_error when exact. Error mode: unused (0).
+  double lower_bound = 0;
+  /// Error mode: no fewer interior keys than this can keep every pose within the bound
+  /// (keys.size() when exact and the bound is met).
+  std::size_t fewest_possible = 0;
+  double exact_bytes = 0;  ///< What the exact DP's tables need (or needed), bytes.
 };
 
 /// The optimal selection of k interior keys; among equal optima the one whose keys are earliest
-/// (lexicographically, from the last key back). Fails (bad usage) when k > pose_count - 2, when
-/// no selection can keep every segment within max_segment, or when the Gram band and the DP's
-/// tables would need more than 240 MB (about 5,400 frames without max_segment).
+/// (lexicographically, from the last key back). Fails (bad usage) when k > pose_count - 2, or
+/// when no selection can keep every segment within max_segment. Above the memory budget
+/// (SalientOptions::exactness) the selection is approximated (exact = false, lower_bound set);
+/// exactness = always refuses instead when the tables would need more than 240 MB.
 [[nodiscard]] Result<SalientSelection> select_salient_poses(const PoseTrajectory& trajectory, std::size_t k,
                                                             const SalientOptions& options = {});
 
 /// The fewest interior keys (k >= 1, and as many as max_segment needs) whose optimal selection
 /// keeps every pose within `max_error` (RMS point distance, length) of the interpolation; the
 /// selection for that k. When no k up to pose_count - 2 does, the selection with the most keys.
-/// Fails as select_salient_poses does (too few frames, memory).
+/// Fails as select_salient_poses does (too few frames, memory). Approximated above the budget:
+/// then a greedy cover whose every segment is within max_error, and fewest_possible says how
+/// many keys any selection within max_error needs at least.
 [[nodiscard]] Result<SalientSelection> fewest_salient_poses(const PoseTrajectory& trajectory, double max_error,
                                                             const SalientOptions& options = {});
 
@@ -102,6 +133,7 @@ struct SalientPosesSettings {
   std::optional<double> error_fraction;
   double max_segment_seconds = 0;  ///< 0 = no limit.
   bool report_ends = false;        ///< Also report the two fixed end keys.
+  SalientExactness exactness = SalientExactness::automatic;
 };
 
 class SalientPosesMethod final : public KeyposeMethod {
@@ -110,7 +142,8 @@ class SalientPosesMethod final : public KeyposeMethod {
   /// Parameters: count=K (>= 1), or error=FRACTION (> 0; the fewest keys within FRACTION x pose
   /// spread), or neither (k = MethodRequest::keypose_count, which is then required; count and
   /// error together are a usage error); max_segment=SECONDS (default 0 = no limit),
-  /// ends=true|false (default false).
+  /// ends=true|false (default false), exact=auto|always|never (default auto: exact within
+  /// the memory budget, else approximate and say so through MethodRequest::notes).
   [[nodiscard]] static const MethodDeclaration& declaration();
 
   [[nodiscard]] std::string name() const override;
