@@ -455,6 +455,58 @@ void split_to(const DirectErrors& e, std::vector<std::size_t>& ends, std::size_t
   ends = std::move(out);
 }
 
+/// Lowers the worst segment of a selection (ends after 0, ending with n - 1) by moving keys:
+/// each round, one of the worst segment's own end keys is moved to where the larger of its two
+/// segments is least (a bisection for where the left one overtakes the right), when that is
+/// below the worst; stops when neither can be, or after `rounds`. Keeps the number of keys and
+/// segments within `width`; the objective never rises.
+void move_keys(const DirectErrors& e, std::vector<std::size_t>& ends, std::size_t width, std::size_t rounds) {
+  std::vector<std::size_t> all = {0};
+  all.insert(all.end(), ends.begin(), ends.end());
+  std::vector<double> error(all.size() - 1);
+  for (std::size_t j = 0; j + 1 < all.size(); ++j) error[j] = e.segment(all[j], all[j + 1], infinity);
+  for (std::size_t round = 0; round < rounds; ++round) {
+    const std::size_t worst_at = static_cast<std::size_t>(std::max_element(error.begin(), error.end()) - error.begin());
+    const double worst = error[worst_at];
+    bool moved = false;
+    for (std::size_t key : {worst_at, worst_at + 1}) {  // index in `all` of the key to move
+      if (key == 0 || key + 1 == all.size()) continue;
+      const std::size_t lo = all[key - 1], hi = all[key + 1];
+      std::size_t l = std::max(lo + 1, hi > width ? hi - width : 0), h = std::min(hi - 1, lo + width);
+      if (l > h) continue;
+      while (l < h) {
+        const std::size_t mid = l + (h - l) / 2;
+        if (e.segment(lo, mid, worst) < e.segment(mid, hi, worst)) {
+          l = mid + 1;
+        } else {
+          h = mid;
+        }
+      }
+      std::size_t best_x = all[key];
+      double best = worst, best_left = 0, best_right = 0;
+      for (std::size_t x : {l - 1, l}) {
+        if (x <= lo || x >= hi || x - lo > width || hi - x > width || x == all[key]) continue;
+        const double left = e.segment(lo, x, infinity), right = e.segment(x, hi, infinity);
+        if (std::max(left, right) < best) {
+          best = std::max(left, right);
+          best_x = x;
+          best_left = left;
+          best_right = right;
+        }
+      }
+      if (best_x != all[key]) {
+        all[key] = best_x;
+        error[key - 1] = best_left;
+        error[key] = best_right;
+        moved = true;
+        break;
+      }
+    }
+    if (!moved) break;
+  }
+  ends.assign(all.begin() + 1, all.end());
+}
+
 /// Geometric bisection between lo (does not hold) and hi (holds) down to hi / lo <= 1 +
 /// precision; the last {lo, hi}.
 template <class Holds>
@@ -508,6 +560,7 @@ SalientSelection approximate_salient_poses(const PoseTrajectory& trajectory, std
     });
   }
   if (ends.size() < segments) split_to(e, ends, segments);
+  move_keys(e, ends, width, 4 * segments);
   SalientSelection out;
   out.keys.assign(ends.begin(), ends.end() - 1);
   out.squared_objective = cover_objective(e, ends);
@@ -697,6 +750,11 @@ std::string three_digits(double value) {
   return text;
 }
 
+/// exact=always when it would not be refused.
+std::string exact_hint(const SalientSelection& s, const std::string& what) {
+  return s.exact_bytes <= static_cast<double>(max_table_bytes) ? "; exact=always gives " + what : "";
+}
+
 std::string approximation_note(const PoseTrajectory& trajectory, std::optional<std::size_t> k,
                                const SalientSelection& s) {
   const std::string frames = std::to_string(trajectory.pose_count) + " frames";
@@ -707,11 +765,11 @@ std::string approximation_note(const PoseTrajectory& trajectory, std::optional<s
                        " for the exact optimum; approximate selection: max error " + three_digits(s.max_error) +
                        ", and no " + keys + " do better than " + three_digits(s.lower_bound);
     if (s.lower_bound > 0) note += " (within " + three_digits(s.max_error / s.lower_bound) + "x of the optimum)";
-    return note + "; exact=always for the optimum";
+    return note + exact_hint(s, "the optimum");
   }
   return "salient: " + frames + " need about " + mb + " for the exact fewest keys; approximate selection: " + keys +
          " keep every pose within " + three_digits(s.max_error) + " of the interpolation, and no fewer than " +
-         std::to_string(s.fewest_possible) + " keys can; exact=always for the fewest";
+         std::to_string(s.fewest_possible) + " keys can" + exact_hint(s, "the fewest");
 }
 
 }  // namespace
@@ -748,6 +806,7 @@ Result<std::vector<Keypose>> SalientPosesMethod::extract(const MotionAnalysis& a
   if (!selection) return std::move(selection).error();
   if (!selection->exact && request.notes != nullptr) {
     Warning note;
+    note.where.file = analysis.header.file;
     note.message = approximation_note(*trajectory, k, *selection);
     request.notes->push_back(std::move(note));
   }

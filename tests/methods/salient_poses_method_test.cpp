@@ -369,12 +369,13 @@ const std::vector<Take>& real_takes() {
   return takes;
 }
 
-// Measured on these takes and k: U / OPT at most 1.11, U / LB at most 2.3; a bound of 1.5 on
-// U / OPT leaves a margin and still fails a cover that is merely feasible (even spacing is 2-6x).
+// Measured on these takes and k: U / OPT at most 1.15 (the optimum itself in 6 of 16), U / LB
+// at most 2.19 (2.00 in most: the certificate's factor 2). A bound of 1.5 on U / OPT leaves a
+// margin and still fails a selection that is merely feasible, such as even spacing.
 constexpr double approximation_factor = 1.5;
 
 TEST(ApproximateSalientPoses, BracketsTheOptimumOnRealTakes) {
-  double worst_ratio = 0, worst_gap = 0;
+  double worst_ratio = 0, worst_gap = 0, even_ratio = 0;
   for (const Take& take : real_takes()) {
     const PoseTrajectory t = cmu_trajectory(take.file, take.first, take.count);
     for (std::size_t k : {2, 5, 10, 20}) {
@@ -393,10 +394,15 @@ TEST(ApproximateSalientPoses, BracketsTheOptimumOnRealTakes) {
       EXPECT_LE(approx->max_error, approximation_factor * opt) << take.file << " k " << k;
       EXPECT_GT(approx->lower_bound, 0);
       worst_ratio = std::max(worst_ratio, approx->max_error / opt);
+      std::vector<std::size_t> even;
+      for (std::size_t m = 1; m <= k; ++m) even.push_back(m * (t.pose_count - 1) / (k + 1));
+      even_ratio = std::max(even_ratio, direct_objective(t, even) / opt);
       worst_gap = std::max(worst_gap, approx->max_error / approx->lower_bound);
     }
   }
-  std::printf("real takes: U/OPT at most %.3f, U/LB at most %.3f\n", worst_ratio, worst_gap);
+  std::printf("real takes: U/OPT at most %.3f, U/LB at most %.3f; even spacing at most %.3f x OPT\n", worst_ratio,
+              worst_gap, even_ratio);
+  EXPECT_GT(even_ratio, approximation_factor);  // the factor tells a good selection from a feasible one
   // Nothing proves the certificate within a factor of the optimum; measured, it stays near 2.
   EXPECT_LE(worst_gap, 3.0);
 }
