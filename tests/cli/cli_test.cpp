@@ -127,6 +127,25 @@ TEST_F(Cli, ExtractJsonHoldsEverythingDocumented) {
   EXPECT_EQ(run("extract '" + sample + "'").out, r.out);
 }
 
+TEST_F(Cli, AMethodsNoteOnItsResultIsPrintedAndRecorded) {
+  // salient approximates (as it does on long takes) and says how far from the optimum it can be.
+  CliRun r = run("extract '" + sample + "' --method salient --count 5 --param exact=never --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: salient: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("approximate selection"), std::string::npos) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["keyposes"].size(), 5u);
+  EXPECT_EQ(j["settings"]["exact"], "never");
+  bool recorded = false;
+  for (const auto& w : j["warnings"])
+    recorded = recorded || w.get<std::string>().find("approximate selection") != std::string::npos;
+  EXPECT_TRUE(recorded) << j["warnings"].dump();
+  // Exact (the default on a take this short): nothing to say.
+  CliRun exact = run("extract '" + sample + "' --method salient --count 5 --format json");
+  ASSERT_EQ(exact.exit_code, 0) << exact.err;
+  EXPECT_EQ(exact.err.find("approximate selection"), std::string::npos) << exact.err;
+}
+
 TEST_F(Cli, ModesAndLiteral) {
   auto count = [&](const std::string& options) {
     CliRun r = run("extract '" + sample + "' --format json " + options);

@@ -180,19 +180,20 @@ TEST(MethodDeclarations, TheRecordedSettingsAreTodays) {
                   R"(distance","count":null})"},
       {"salient",
        R"j({"method":"salient","count":null,"count_source":"request (eval: number of ground-truth keyposes)",)j"
-       R"("error_fraction_of_pose_spread":null,"max_segment_s":0.0,"report_ends":false,"objective":"min over )"
+       R"("error_fraction_of_pose_spread":null,"max_segment_s":0.0,"report_ends":false,"exact":"auto","objective":"min over )"
        R"(count interior keys (ends fixed) of the max RMS point distance from time-linear interpolation",)"
        R"("pose":"16 body points relative to their centroid; RMS point distance"})"},
       {"salient:error=1,max_segment=0.5,ends=true",
        R"({"method":"salient","count":null,"count_source":"error bound","error_fraction_of_pose_spread":1.0,)"
-       R"("max_segment_s":0.5,"report_ends":true,"objective":"min over count interior keys (ends fixed) of the max )"
+       R"("max_segment_s":0.5,"report_ends":true,"exact":"auto","objective":"min over count interior keys (ends fixed) of the max )"
        R"(RMS point distance from time-linear interpolation","pose":"16 body points relative to their centroid; RMS )"
        R"(point distance"})"},
-      {"salient:count=3", R"({"method":"salient","count":3,"count_source":"parameter",)"
-                          R"("error_fraction_of_pose_spread":null,"max_segment_s":0.0,"report_ends":false,)"
-                          R"("objective":"min over count interior keys (ends fixed) of the max RMS point distance )"
-                          R"(from time-linear interpolation","pose":"16 body points relative to their centroid; RMS )"
-                          R"(point distance"})"},
+      {"salient:count=3",
+       R"({"method":"salient","count":3,"count_source":"parameter",)"
+       R"("error_fraction_of_pose_spread":null,"max_segment_s":0.0,"report_ends":false,)"
+       R"("exact":"auto","objective":"min over count interior keys (ends fixed) of the max RMS point distance )"
+       R"(from time-linear interpolation","pose":"16 body points relative to their centroid; RMS )"
+       R"(point distance"})"},
       {"uniform",
        R"j({"method":"uniform","count":null,"count_source":"request (eval: number of ground-truth keyposes)",)j"
        R"("placement":"centres of count equal segments of the kept frames"})"},
