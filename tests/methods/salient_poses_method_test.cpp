@@ -369,7 +369,7 @@ const std::vector<Take>& real_takes() {
   return takes;
 }
 
-// Measured on these takes and k: U / OPT at most 1.15 (the optimum itself in 6 of 16), U / LB
+// Measured on these takes and k: U / OPT at most 1.15 (1.000 in 6 of 16), U / LB
 // at most 2.19 (2.00 in most: the certificate's factor 2). A bound of 1.5 on U / OPT leaves a
 // margin and still fails a selection that is merely feasible, such as even spacing.
 constexpr double approximation_factor = 1.5;
@@ -479,6 +479,10 @@ TEST(FewestSalientPoses, StartingAtTheWindowBoundChangesNothingAndTheCoverMeetsT
       EXPECT_LE(direct_objective(t, approx->keys), bound * (1 + 1e-12)) << take.file << " " << fraction;
       EXPECT_GE(approx->keys.size(), approx->fewest_possible);
       EXPECT_GE(approx->keys.size(), 1u);
+      // Measured: the cover needs the exact fewest keys or one more.
+      if (reference->max_error <= bound) {
+        EXPECT_LE(approx->keys.size(), reference->keys.size() + 1) << take.file << " " << fraction;
+      }
       ++checked;
     }
   }
