@@ -166,7 +166,8 @@ len(result) is their number, and iterating gives (frame, kind) pairs.)")
       R"(The keyposes of this motion by `method` ('gv' by default; keypose.methods() lists every method and
 its parameters). `count` is the method's count parameter (CLI --count); other keyword arguments are
 its parameters (CLI --param key=value), e.g. keyposes('gv', mode='both', smooth=0.1). Raises
-KeyposeError for an unknown method or parameter.)");
+KeyposeError for an unknown method or parameter. A method that approximates (salient on a long take)
+says so, with how far from the optimum it can be, as a UserWarning.)");
 }
 
 }  // namespace keypose::python

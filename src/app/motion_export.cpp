@@ -20,8 +20,11 @@ Result<MotionExport> export_motion(const std::string& path, const InputSettings&
   request.first_frame = a.first_frame;
   request.point_joints = a.mapping.joints();
   request.points = a.points;
+  Warnings notes;  // what the method says about its keys (an approximation), kept with the warnings
   if (kind != ExportKind::full) {
-    Result<std::vector<Keypose>> keyposes = method.extract(a, {});
+    MethodRequest method_request;
+    method_request.notes = &notes;
+    Result<std::vector<Keypose>> keyposes = method.extract(a, method_request);
     if (!keyposes) return std::move(keyposes).error();
     for (const Keypose& k : *keyposes) request.keys.push_back(k.frame);
   }
@@ -31,6 +34,7 @@ Result<MotionExport> export_motion(const std::string& path, const InputSettings&
     if (e.where.file.empty()) e.where = SourceLocation{path, 0, 0};
     return e;
   }
+  analysis->warnings.insert(analysis->warnings.end(), notes.begin(), notes.end());
   return MotionExport{std::move(analysis).value(), std::move(animation).value()};
 }
 
