@@ -535,7 +535,7 @@ SalientSelection approximate_salient_poses(const PoseTrajectory& trajectory, std
   ends.push_back(n - 1);
   double hi = cover_objective(e, ends);
   ends = greedy_cover(e, hi, width, segments);
-  if (ends.empty()) hi = std::max(hi, 1e-9 * e.segment(0, n - 1, infinity));
+  if (ends.empty()) hi = std::max({hi, 1e-9 * e.segment(0, n - 1, infinity), std::numeric_limits<double>::min()});
   while (ends.empty()) {
     hi *= 2;
     ends = greedy_cover(e, hi, width, segments);
@@ -758,18 +758,20 @@ std::string exact_hint(const SalientSelection& s, const std::string& what) {
 std::string approximation_note(const PoseTrajectory& trajectory, std::optional<std::size_t> k,
                                const SalientSelection& s) {
   const std::string frames = std::to_string(trajectory.pose_count) + " frames";
-  const std::string keys = std::to_string(s.keys.size()) + " keys";
+  const std::string keys = std::to_string(s.keys.size()) + (s.keys.size() == 1 ? " key" : " keys");
   const std::string mb = std::to_string(static_cast<long long>(std::ceil(s.exact_bytes / (1024.0 * 1024.0)))) + " MiB";
   if (k) {
     std::string note = "salient: " + frames + " and " + keys + " need " + mb +
                        " for the exact optimum; approximate selection: max error " + three_digits(s.max_error) +
-                       ", and no " + keys + " do better than " + three_digits(s.lower_bound);
+                       ", and no " + keys + (s.keys.size() == 1 ? " does" : " do") + " better than " +
+                       three_digits(s.lower_bound);
     if (s.lower_bound > 0) note += " (within " + three_digits(s.max_error / s.lower_bound) + "x of the optimum)";
     return note + exact_hint(s, "the optimum");
   }
   return "salient: " + frames + " need about " + mb + " for the exact fewest keys; approximate selection: " + keys +
-         " keep every pose within " + three_digits(s.max_error) + " of the interpolation, and no fewer than " +
-         std::to_string(s.fewest_possible) + " keys can" + exact_hint(s, "the fewest");
+         (s.keys.size() == 1 ? " keeps" : " keep") + " every pose within " + three_digits(s.max_error) +
+         " of the interpolation, and no fewer than " + std::to_string(s.fewest_possible) + " keys can" +
+         exact_hint(s, "the fewest");
 }
 
 }  // namespace

@@ -446,6 +446,25 @@ TEST(ApproximateSalientPoses, FindsTheBreakpointsOfAPiecewiseLinearTrajectory) {
   }
 }
 
+TEST(ApproximateSalientPoses, MotionWithoutErrorNeedsNothingSpecial) {
+  // Still poses, then a constant velocity: a selection without error exists, and nothing
+  // divides by zero or loops on a zero threshold.
+  std::vector<std::vector<double>> poses(50, std::vector<double>(48, 2.0));
+  for (std::size_t f = 0; f < 50; ++f) poses.push_back(std::vector<double>(48, 2.0 + 0.5 * static_cast<double>(f)));
+  const PoseTrajectory t = test::raw_trajectory(poses);
+  for (std::size_t k : {1, 3, 20}) {
+    const auto s = select_salient_poses(t, k, with(SalientExactness::never));
+    ASSERT_TRUE(s.ok());
+    EXPECT_EQ(s->keys.size(), k);
+    EXPECT_TRUE(valid_keys(s->keys, t.pose_count));
+    EXPECT_LT(s->max_error, 1e-9) << k;
+  }
+  const auto fewest = fewest_salient_poses(t, 1e-6, with(SalientExactness::never));
+  ASSERT_TRUE(fewest.ok());
+  EXPECT_EQ(fewest->keys.size(), 1u);  // the corner
+  EXPECT_LT(direct_objective(t, fewest->keys), 1e-6);
+}
+
 /// The fewest keys as the method defined them before the window bound: k = 1, 2, ... in turn.
 Result<SalientSelection> fewest_by_trying_every_count(const PoseTrajectory& t, double bound) {
   Result<SalientSelection> last = select_salient_poses(t, 1, with(SalientExactness::always));
