@@ -150,17 +150,24 @@ len(result) is their number, and iterating gives (frame, kind) pairs.)")
           raise_usage("method " + chosen->name() + " needs the body points, and this motion was loaded without them",
                       "load it with keypose.load(path, points=True)");
         }
+        Warnings notes;  // what the method says about its result (an approximation): Python warnings
         Result<std::vector<Keypose>> found = [&] {
           py::gil_scoped_release release;
-          return chosen->extract(source.analysis, {});
+          MethodRequest request;
+          request.notes = &notes;
+          return chosen->extract(source.analysis, request);
         }();
+        for (const Warning& note : notes) {
+          if (PyErr_WarnEx(PyExc_UserWarning, note.to_string().c_str(), 1) != 0) throw py::error_already_set();
+        }
         return Keyposes{self, std::move(chosen), take(std::move(found))};
       },
       py::arg("method") = "gv", py::arg("count") = py::none(),
       R"(The keyposes of this motion by `method` ('gv' by default; keypose.methods() lists every method and
 its parameters). `count` is the method's count parameter (CLI --count); other keyword arguments are
 its parameters (CLI --param key=value), e.g. keyposes('gv', mode='both', smooth=0.1). Raises
-KeyposeError for an unknown method or parameter.)");
+KeyposeError for an unknown method or parameter. A method that approximates (salient on a long take)
+says so, with how far from the optimum it can be, as a UserWarning.)");
 }
 
 }  // namespace keypose::python
