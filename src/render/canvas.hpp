@@ -9,6 +9,7 @@
 #include "keypose/core/error.hpp"
 #include "keypose/render/image_format.hpp"
 #include "keypose/render/palette.hpp"
+#include "text.hpp"
 
 namespace keypose::render_detail {
 
@@ -34,5 +35,21 @@ class Canvas {
 };
 
 void set_colour(cairo_t* cr, Rgb colour, double alpha = 1.0);
+
+/// A chart written to `path` (PNG or SVG by its extension) in two passes: `lay_out(cr)` measures
+/// its text on a scratch surface and returns a layout whose `frame` has the picture's width and
+/// height, then `draw(cr, layout)` draws it on a canvas of that size.
+template <class LayOut, class Draw>
+Status render_laid_out(const std::string& path, LayOut lay_out, Draw draw) {
+  Result<ImageFormat> format = image_format_for_path(path);
+  if (!format) return std::move(format).error();
+  const auto layout = [&] {
+    TextMeasure measure;
+    return lay_out(measure.cr());
+  }();
+  Canvas canvas(*format, layout.frame.width, layout.frame.height);
+  draw(canvas.cr(), layout);
+  return canvas.save(path);
+}
 
 }  // namespace keypose::render_detail

@@ -286,17 +286,10 @@ Result<RateDistortionLayout> layout_rate_distortion_chart(const RateDistortionCh
 }
 
 Status render_rate_distortion_chart(const RateDistortionChart& chart, const std::string& path) {
-  Result<ImageFormat> format = image_format_for_path(path);
-  if (!format) return std::move(format).error();
   if (Status st = validate(chart); !st) return st;
-  Layout layout;
-  {
-    TextMeasure measure;
-    layout = compute_layout(measure.cr(), chart);
-  }
-  Canvas canvas(*format, layout.frame.width, layout.frame.height);
-  draw(canvas.cr(), layout, chart);
-  return canvas.save(path);
+  return render_laid_out(
+      path, [&](cairo_t* cr) { return compute_layout(cr, chart); },
+      [&](cairo_t* cr, const Layout& layout) { draw(cr, layout, chart); });
 }
 
 }  // namespace keypose
