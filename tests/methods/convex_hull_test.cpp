@@ -1,12 +1,16 @@
 #include "keypose/methods/convex_hull.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "keypose/core/geometry.hpp"
+#include "keypose/core/motion_analysis.hpp"
+#include "keypose/readers/motion_file.hpp"
+#include "test_support.hpp"
 
 namespace keypose {
 namespace {
@@ -93,6 +97,108 @@ TEST(ConvexHullVolume, DegenerateSetsHaveNoVolume) {
   EXPECT_EQ(*convex_hull_volume(line), 0.0);
   EXPECT_EQ(*convex_hull_volume(std::vector<double>{0, 0, 0, 1, 0, 0, 0, 1, 0}), 0.0);  // 3 points
   EXPECT_EQ(*convex_hull_volume(std::vector<double>(48, 7.0)), 0.0);                    // one point 16 times
+}
+
+/// convex_hull_volume (the small hull, or Qhull when it declines) within 1e-12 relative of
+/// Qhull's volume; exactly 0 when Qhull's is.
+void expect_as_qhull(const std::vector<double>& p, const std::string& what) {
+  const Result<double> fast = convex_hull_volume(p);
+  const Result<double> qhull = convex_hull_volume_qhull(p);
+  ASSERT_TRUE(fast.ok() && qhull.ok()) << what;
+  if (*qhull == 0) {
+    EXPECT_EQ(*fast, 0.0) << what;
+  } else {
+    EXPECT_NEAR(*fast, *qhull, 1e-12 * *qhull) << what;
+  }
+}
+
+// Every frame of every bundled take (the paper's 12 trials): the small hull takes them all but
+// a few, and its volume is Qhull's within 1e-12 relative.
+TEST(ConvexHullVolume, TheSmallHullIsQhullsOnEveryFrameOfTheBundledTakes) {
+  std::size_t frames = 0, small = 0, takes = 0;
+  double worst = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(test::cmu_dir())) {
+    if (entry.path().extension() != ".amc") continue;
+    Warnings warnings;
+    Result<std::unique_ptr<FrameSource>> source = open_motion(entry.path().string(), {}, warnings);
+    ASSERT_TRUE(source.ok()) << entry.path();
+    AnalysisOptions options;
+    options.keep = KeptData{};
+    Result<MotionAnalysis> a = analyze_motion(**source, options, std::move(warnings));
+    ASSERT_TRUE(a.ok() && a->has_body_points()) << entry.path();
+    ++takes;
+    for (std::size_t f = 0; f < a->frame_count; ++f) {
+      const std::span<const double> p = a->frame_points(f);
+      const Result<double> qhull = convex_hull_volume_qhull(p);
+      ASSERT_TRUE(qhull.ok() && *qhull > 0);
+      const std::optional<double> v = small_convex_hull_volume(p);
+      ++frames;
+      if (!v) continue;
+      ++small;
+      const double relative = std::abs(*v - *qhull) / *qhull;
+      worst = std::max(worst, relative);
+      ASSERT_LE(relative, 1e-12) << entry.path() << " frame " << f;
+      EXPECT_EQ(*convex_hull_volume(p), *v);
+    }
+  }
+  EXPECT_EQ(takes, 12u);
+  EXPECT_GE(small, frames - frames / 1000) << "the small hull declined " << frames - small << " of " << frames;
+  std::printf("%zu frames of %zu takes: the small hull took %zu; worst relative difference %.3g\n", frames, takes,
+              small, worst);
+}
+
+TEST(ConvexHullVolume, TheSmallHullIsQhullsOnRandomSets) {
+  std::mt19937 rng(24);
+  std::normal_distribution<double> n(0, 10);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const int count = 4 + trial % 40;
+    std::vector<double> p(3 * count);
+    for (double& c : p) c = n(rng) + 50;
+    expect_as_qhull(p, "trial " + std::to_string(trial));
+    EXPECT_TRUE(small_convex_hull_volume(p).has_value()) << "trial " << trial;
+  }
+}
+
+// Degenerate and nearly degenerate sets: the small hull declines them (Qhull decides) or
+// agrees with Qhull.
+TEST(ConvexHullVolume, DegenerateSetsAreQhulls) {
+  std::mt19937 rng(25);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<double> flat, line, tilted, nearly_flat;
+  for (int i = 0; i < 16; ++i) {
+    const double x = u(rng), y = u(rng);
+    flat.insert(flat.end(), {x, y, 3.0});
+    tilted.insert(tilted.end(), {x, y, 0.3 * x - 0.7 * y + 2});
+    nearly_flat.insert(nearly_flat.end(), {x, y, 3.0 + 1e-13 * u(rng)});
+    line.insert(line.end(), {double(i), 2.0 * i, -double(i)});
+  }
+  for (const auto& [p, what] : {std::pair{flat, "flat"}, std::pair{tilted, "tilted plane"},
+                                std::pair{nearly_flat, "nearly flat"}, std::pair{line, "collinear"}}) {
+    EXPECT_FALSE(small_convex_hull_volume(p).has_value()) << what;
+    expect_as_qhull(p, what);
+  }
+  EXPECT_FALSE(small_convex_hull_volume(std::vector<double>(48, 7.0)).has_value());
+  expect_as_qhull(std::vector<double>(48, 7.0), "one point 16 times");
+
+  // A general set with repeated points, with points on the faces of a cube, and with a point
+  // a hair outside a face.
+  std::vector<double> repeated;
+  for (int i = 0; i < 8; ++i) repeated.insert(repeated.end(), {u(rng), u(rng), u(rng)});
+  repeated.insert(repeated.end(), repeated.begin(), repeated.begin() + 24);
+  EXPECT_FALSE(small_convex_hull_volume(repeated).has_value());
+  expect_as_qhull(repeated, "repeated points");
+  std::vector<double> cube;
+  for (int x : {0, 1})
+    for (int y : {0, 1})
+      for (int z : {0, 1}) cube.insert(cube.end(), {double(x), double(y), double(z)});
+  expect_as_qhull(cube, "cube");  // coplanar corners: declined
+  cube.insert(cube.end(), {0.5, 0.5, 1.0, 0.2, 0.0, 0.7});
+  expect_as_qhull(cube, "points on faces");
+  cube.insert(cube.end(), {0.5, 0.5, 1 + 1e-14});
+  expect_as_qhull(cube, "a hair outside a face");
+  const std::vector<double> tetrahedron = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+  ASSERT_TRUE(small_convex_hull_volume(tetrahedron).has_value());
+  EXPECT_NEAR(*small_convex_hull_volume(tetrahedron), 1.0 / 6, 1e-15);
 }
 
 }  // namespace
