@@ -1,4 +1,5 @@
-// Volume of the 3-D convex hull of a few points, by Qhull (Debian's libqhull_r, reentrant).
+// Volume of the 3-D convex hull of a few points: a small incremental hull where every decision
+// clears a wide margin, else Qhull (Debian's libqhull_r, reentrant), the reference.
 #pragma once
 
 #include <optional>
