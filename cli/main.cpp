@@ -20,12 +20,14 @@ extern "C" void on_interrupt(int signal) {
   std::raise(signal);
 }
 
-/// A run is one short process whose large arrays (the GV, the pose speeds, the extrema's
-/// temporaries) come and go: keep freed memory in the heap for the next one instead of
-/// returning it to the kernel, so that pages are touched for the first time (about 10 us each
-/// here) once per process, not once per array.
+/// A run is one short process whose per-frame arrays (the GV, the pose speeds, the extrema's
+/// temporaries: 8 bytes a frame) come and go: keep them in the heap when freed, for the next
+/// one, instead of returning them to the kernel, so that their pages are touched for the first
+/// time (about 10 us a page here) once per process, not once per array. Blocks above 4 MB (the
+/// kept body points of a long take, 384 bytes a frame) still go back when freed, so that a
+/// growing array does not leave its old copies in the process.
 void keep_freed_memory() {
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest: blocks up to 32 MB from the heap
+  mallopt(M_MMAP_THRESHOLD, 4 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
 }
 
