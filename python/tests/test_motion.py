@@ -219,3 +219,17 @@ def test_pandas_tables_have_the_clis_columns(tmp_path):
     run_cli("extract", SAMPLE, "--mode", "both", "-o", tmp_path / "k.csv")
     expected = pd.read_csv(tmp_path / "k.csv", comment="#")
     assert keys["frame"].tolist() == expected["frame"].tolist() and keys["kind"].tolist() == expected["kind"].tolist()
+
+
+def test_an_approximation_is_said_as_a_user_warning_with_its_bound():
+    # salient approximates when asked to (or on a long take) and says how far from the optimum
+    # it can be; the exact selection says nothing and gives no worse an error.
+    motion = keypose.load(SAMPLE, points=True)
+    with pytest.warns(UserWarning, match=r"salient: .*approximate selection.*within [0-9.]+x of the optimum"):
+        approximate = motion.keyposes("salient", count=4, exact="never")
+    assert len(approximate) == 4
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        exact = motion.keyposes("salient", count=4)
+    assert len(exact) == 4

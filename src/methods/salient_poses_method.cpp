@@ -756,20 +756,20 @@ std::string exact_hint(const SalientSelection& s, const std::string& what) {
 }
 
 std::string approximation_note(const PoseTrajectory& trajectory, std::optional<std::size_t> k,
-                               const SalientSelection& s) {
+                               const SalientSelection& s, const std::string& unit) {
+  const auto length = [&unit](double v) { return three_digits(v) + " " + unit; };
   const std::string frames = std::to_string(trajectory.pose_count) + " frames";
   const std::string keys = std::to_string(s.keys.size()) + (s.keys.size() == 1 ? " key" : " keys");
   const std::string mb = std::to_string(static_cast<long long>(std::ceil(s.exact_bytes / (1024.0 * 1024.0)))) + " MiB";
   if (k) {
     std::string note = "salient: " + frames + " and " + keys + " need " + mb +
-                       " for the exact optimum; approximate selection: max error " + three_digits(s.max_error) +
-                       ", and no " + keys + (s.keys.size() == 1 ? " does" : " do") + " better than " +
-                       three_digits(s.lower_bound);
+                       " for the exact optimum; approximate selection: max error " + length(s.max_error) + ", and no " +
+                       keys + (s.keys.size() == 1 ? " does" : " do") + " better than " + length(s.lower_bound);
     if (s.lower_bound > 0) note += " (within " + three_digits(s.max_error / s.lower_bound) + "x of the optimum)";
     return note + exact_hint(s, "the optimum");
   }
   return "salient: " + frames + " need about " + mb + " for the exact fewest keys; approximate selection: " + keys +
-         (s.keys.size() == 1 ? " keeps" : " keep") + " every pose within " + three_digits(s.max_error) +
+         (s.keys.size() == 1 ? " keeps" : " keep") + " every pose within " + length(s.max_error) +
          " of the interpolation, and no fewer than " + std::to_string(s.fewest_possible) + " keys can" +
          exact_hint(s, "the fewest");
 }
@@ -809,7 +809,7 @@ Result<std::vector<Keypose>> SalientPosesMethod::extract(const MotionAnalysis& a
   if (!selection->exact && request.notes != nullptr) {
     Warning note;
     note.where.file = analysis.header.file;
-    note.message = approximation_note(*trajectory, k, *selection);
+    note.message = approximation_note(*trajectory, k, *selection, analysis.skeleton.length_unit);
     request.notes->push_back(std::move(note));
   }
   std::vector<Keypose> out;
