@@ -170,14 +170,20 @@ TEST(SelectSalientPoses, PruningChangesNoKey) {
   }
 }
 
-TEST(SelectSalientPoses, FindsTheBreakpointsOfAPiecewiseLinearTrajectory) {
+/// Random vertices joined by straight lines in time, with corners at frames 17, 40, 41 and 77
+/// of 0..100: the 4 keys at the corners interpolate it without error.
+PoseTrajectory corners_at_17_40_41_77() {
   std::mt19937 rng(4);
   std::normal_distribution<double> n(0, 10);
   const std::vector<std::size_t> breaks = {0, 17, 40, 41, 77, 100};
   std::vector<std::vector<double>> vertices(breaks.size(), std::vector<double>(48));
   for (auto& v : vertices)
     for (double& c : v) c = n(rng);
-  const PoseTrajectory t = test::raw_trajectory(test::piecewise_linear(vertices, breaks));
+  return test::raw_trajectory(test::piecewise_linear(vertices, breaks));
+}
+
+TEST(SelectSalientPoses, FindsTheBreakpointsOfAPiecewiseLinearTrajectory) {
+  const PoseTrajectory t = corners_at_17_40_41_77();
   const auto s = select_salient_poses(t, 4);
   ASSERT_TRUE(s.ok());
   EXPECT_EQ(s->keys, (std::vector<std::size_t>{17, 40, 41, 77}));
@@ -185,13 +191,7 @@ TEST(SelectSalientPoses, FindsTheBreakpointsOfAPiecewiseLinearTrajectory) {
 }
 
 TEST(FewestSalientPoses, TakesAsManyKeysAsTheErrorBoundNeeds) {
-  std::mt19937 rng(4);
-  std::normal_distribution<double> n(0, 10);
-  const std::vector<std::size_t> breaks = {0, 17, 40, 41, 77, 100};
-  std::vector<std::vector<double>> vertices(breaks.size(), std::vector<double>(48));
-  for (auto& v : vertices)
-    for (double& c : v) c = n(rng);
-  const PoseTrajectory t = test::raw_trajectory(test::piecewise_linear(vertices, breaks));
+  const PoseTrajectory t = corners_at_17_40_41_77();
   // Four corners: no three keys come near, four are exact.
   const auto three = select_salient_poses(t, 3);
   ASSERT_TRUE(three.ok());
@@ -425,13 +425,7 @@ TEST(ApproximateSalientPoses, BracketsTheOptimumOnRandomWalks) {
 }
 
 TEST(ApproximateSalientPoses, FindsTheBreakpointsOfAPiecewiseLinearTrajectory) {
-  std::mt19937 rng(4);
-  std::normal_distribution<double> n(0, 10);
-  const std::vector<std::size_t> breaks = {0, 17, 40, 41, 77, 100};
-  std::vector<std::vector<double>> vertices(breaks.size(), std::vector<double>(48));
-  for (auto& v : vertices)
-    for (double& c : v) c = n(rng);
-  const PoseTrajectory t = test::raw_trajectory(test::piecewise_linear(vertices, breaks));
+  const PoseTrajectory t = corners_at_17_40_41_77();
   const auto s = select_salient_poses(t, 4, with(SalientExactness::never));
   ASSERT_TRUE(s.ok());
   EXPECT_EQ(s->keys, (std::vector<std::size_t>{17, 40, 41, 77}));
