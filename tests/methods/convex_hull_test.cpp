@@ -112,39 +112,65 @@ void expect_as_qhull(const std::vector<double>& p, const std::string& what) {
   }
 }
 
+struct HullComparison {
+  std::size_t takes = 0, frames = 0, small = 0;
+  double worst = 0;  ///< Largest relative difference from Qhull.
+};
+
+/// Compares the small hull with Qhull on every frame of the motion at `path`.
+void compare_every_frame(const std::filesystem::path& path, HullComparison& c) {
+  Warnings warnings;
+  Result<std::unique_ptr<FrameSource>> source = open_motion(path.string(), {}, warnings);
+  ASSERT_TRUE(source.ok()) << path;
+  AnalysisOptions options;
+  options.keep = KeptData{};
+  Result<MotionAnalysis> a = analyze_motion(**source, options, std::move(warnings));
+  ASSERT_TRUE(a.ok() && a->has_body_points()) << path;
+  ++c.takes;
+  for (std::size_t f = 0; f < a->frame_count; ++f) {
+    const std::span<const double> p = a->frame_points(f);
+    const Result<double> qhull = convex_hull_volume_qhull(p);
+    ASSERT_TRUE(qhull.ok() && *qhull > 0);
+    const std::optional<double> v = small_convex_hull_volume(p);
+    ++c.frames;
+    if (!v) continue;
+    ++c.small;
+    const double relative = std::abs(*v - *qhull) / *qhull;
+    c.worst = std::max(c.worst, relative);
+    ASSERT_LE(relative, 1e-12) << path << " frame " << f;
+    EXPECT_EQ(*convex_hull_volume(p), *v);
+  }
+}
+
+void expect_small_hull_took_nearly_all(const HullComparison& c) {
+  EXPECT_GE(c.small, c.frames - c.frames / 1000)
+      << "the small hull declined " << c.frames - c.small << " of " << c.frames;
+  std::printf("%zu frames of %zu takes: the small hull took %zu; worst relative difference %.3g\n", c.frames, c.takes,
+              c.small, c.worst);
+}
+
 // Every frame of every bundled take (the paper's 12 trials): the small hull takes them all but
 // a few, and its volume is Qhull's within 1e-12 relative.
 TEST(ConvexHullVolume, TheSmallHullIsQhullsOnEveryFrameOfTheBundledTakes) {
-  std::size_t frames = 0, small = 0, takes = 0;
-  double worst = 0;
+  HullComparison c;
   for (const auto& entry : std::filesystem::directory_iterator(test::cmu_dir())) {
-    if (entry.path().extension() != ".amc") continue;
-    Warnings warnings;
-    Result<std::unique_ptr<FrameSource>> source = open_motion(entry.path().string(), {}, warnings);
-    ASSERT_TRUE(source.ok()) << entry.path();
-    AnalysisOptions options;
-    options.keep = KeptData{};
-    Result<MotionAnalysis> a = analyze_motion(**source, options, std::move(warnings));
-    ASSERT_TRUE(a.ok() && a->has_body_points()) << entry.path();
-    ++takes;
-    for (std::size_t f = 0; f < a->frame_count; ++f) {
-      const std::span<const double> p = a->frame_points(f);
-      const Result<double> qhull = convex_hull_volume_qhull(p);
-      ASSERT_TRUE(qhull.ok() && *qhull > 0);
-      const std::optional<double> v = small_convex_hull_volume(p);
-      ++frames;
-      if (!v) continue;
-      ++small;
-      const double relative = std::abs(*v - *qhull) / *qhull;
-      worst = std::max(worst, relative);
-      ASSERT_LE(relative, 1e-12) << entry.path() << " frame " << f;
-      EXPECT_EQ(*convex_hull_volume(p), *v);
-    }
+    if (entry.path().extension() == ".amc") compare_every_frame(entry.path(), c);
   }
-  EXPECT_EQ(takes, 12u);
-  EXPECT_GE(small, frames - frames / 1000) << "the small hull declined " << frames - small << " of " << frames;
-  std::printf("%zu frames of %zu takes: the small hull took %zu; worst relative difference %.3g\n", frames, takes,
-              small, worst);
+  EXPECT_EQ(c.takes, 12u);
+  expect_small_hull_took_nearly_all(c);
+}
+
+// The same on every take of ../shared/data/cmu: the BVH dialects (MotionBuilder, Daz, iClone)
+// and the ASF/AMC takes that are not bundled.
+TEST(ConvexHullVolume, TheSmallHullIsQhullsOnEveryFrameOfTheSharedTakes) {
+  if (!test::have_shared_cmu()) GTEST_SKIP() << "../shared/data/cmu not present";
+  HullComparison c;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(test::shared_cmu_dir())) {
+    const std::string extension = entry.path().extension().string();
+    if (extension == ".amc" || extension == ".bvh") compare_every_frame(entry.path(), c);
+  }
+  EXPECT_GT(c.takes, 0u);
+  expect_small_hull_took_nearly_all(c);
 }
 
 TEST(ConvexHullVolume, TheSmallHullIsQhullsOnRandomSets) {
