@@ -49,6 +49,7 @@ class AmcSource final : public FrameSource {
   std::vector<Bone> bones_;
   std::unordered_map<std::string, int> by_name_;
   std::vector<double> channel_scale_;  ///< Translations from file units to inches.
+  std::vector<double> divisors_;       ///< fast_frame's divisors of the frame's values, channel by channel.
   std::vector<int> previous_order_;    ///< Bone order of the last frame: a cheap first guess.
   std::vector<int> current_order_;
   std::vector<char> seen_;
@@ -71,6 +72,7 @@ Status AmcSource::parse_header() {
   Skeleton& sk = asf_.skeleton;
   const double scale = 1.0 / asf_.length_unit;
   channel_scale_.assign(sk.channel_count(), 1.0);
+  divisors_.assign(sk.channel_count(), 1.0);
   for (std::size_t c = 0; c < sk.channel_count(); ++c) {
     if (is_position(sk.channels[c])) channel_scale_[c] = scale;
   }
@@ -243,19 +245,20 @@ bool AmcSource::fast_frame(std::span<double> values) {
   TextScanner& s = *scanner_;
   const TextScanner::Mark start = s.mark();
   std::fill(values.begin(), values.end(), 0.0);
+  std::fill(divisors_.begin(), divisors_.end(), 1.0);
   for (const int b : previous_order_) {
     const Bone& bone = bones_[static_cast<std::size_t>(b)];
-    const std::span<double> bone_values =
-        values.subspan(static_cast<std::size_t>(bone.first_channel), static_cast<std::size_t>(bone.count));
-    if (!s.word_and_numbers_on_next_line(bone.name, bone_values)) {
+    const auto first = static_cast<std::size_t>(bone.first_channel);
+    const auto count = static_cast<std::size_t>(bone.count);
+    if (!s.word_and_numbers_on_next_line(bone.name, values.subspan(first, count),
+                                         std::span<double>(divisors_).subspan(first, count))) {
       s.restore(start);
       return false;
     }
-    for (int k = 0; k < bone.count; ++k) {
-      const std::size_t channel = static_cast<std::size_t>(bone.first_channel + k);
-      values[channel] = values[channel] * channel_scale_[channel];
-    }
   }
+  // The frame's divisions and unit scales at once (a channel no line gave stays 0 / 1 * scale = 0).
+  divide_each(values, divisors_);
+  for (std::size_t c = 0; c < values.size(); ++c) values[c] = values[c] * channel_scale_[c];
   long long next = 0;
   if (!s.whole_number_on_next_line(next)) {
     s.restore(start);

@@ -425,16 +425,20 @@ namespace {
 
 namespace {
 
-/// values[k] /= divisors[k]: the short decimals' divisions of a line all at once, 2 or 4 wide
-/// (AVX2 chosen at load time; a division is correctly rounded at any width).
 KEYPOSE_VECTOR_CLONES void divide(double* __restrict values, const double* __restrict divisors, std::size_t n) {
   for (std::size_t k = 0; k < n; ++k) values[k] = values[k] / divisors[k];
 }
 
 }  // namespace
 
-const char* TextScanner::numbers_on_line(const char* p, std::span<double> out, const char*& last) {
-  if (divisors_.size() < out.size()) divisors_.resize(out.size());
+void divide_each(std::span<double> values, std::span<const double> divisors) {
+  divide(values.data(), divisors.data(), values.size());
+}
+
+const char* TextScanner::numbers_on_line(const char* p, std::span<double> out, const char*& last,
+                                         double* const divisors_out) {
+  if (divisors_out == nullptr && divisors_.size() < out.size()) divisors_.resize(out.size());
+  double* const divisors = divisors_out != nullptr ? divisors_out : divisors_.data();
   // The numbers' starts come from bit masks of the white space, 64 bytes at a time, so that
   // each number is parsed on its own: none waits for the one before it to find its end.
   last = p;
@@ -461,20 +465,21 @@ const char* TextScanner::numbers_on_line(const char* p, std::span<double> out, c
     if (quick.end != nullptr) {
       end = quick.end;
       out[k] = quick.mantissa;
-      divisors_[k] = quick.divisor;
+      divisors[k] = quick.divisor;
     } else {
       end = other_number(start, out[k]);
       if (end == nullptr) return nullptr;
-      divisors_[k] = 1.0;
+      divisors[k] = 1.0;
     }
     last = start;
   }
   // The line must not end before the last number (the numbers are then on several lines).
   if (first_break != nullptr && first_break < last) return nullptr;
+  if (divisors_out != nullptr) return end;  // the caller divides
   if (out.size() < 8) {
-    for (std::size_t k = 0; k < out.size(); ++k) out[k] = out[k] / divisors_[k];  // an AMC bone's few
+    for (std::size_t k = 0; k < out.size(); ++k) out[k] = out[k] / divisors[k];  // an AMC bone's few
   } else {
-    divide(out.data(), divisors_.data(), out.size());
+    divide(out.data(), divisors, out.size());
   }
   return end;
 }
@@ -493,6 +498,11 @@ bool TextScanner::numbers_on_next_line(std::span<double> out) {
 }
 
 bool TextScanner::word_and_numbers_on_next_line(std::string_view word, std::span<double> out) {
+  return word_and_numbers_on_next_line(word, out, {});
+}
+
+bool TextScanner::word_and_numbers_on_next_line(std::string_view word, std::span<double> out,
+                                                std::span<double> divisors) {
   const char* line_begin = nullptr;
   int breaks = 0;
   const char* p = past_line_breaks(line_begin, breaks);
@@ -507,7 +517,7 @@ bool TextScanner::word_and_numbers_on_next_line(std::string_view word, std::span
     while (*p == ' ' || *p == '\t');
   }
   const char* last = nullptr;
-  const char* const numbers_end = numbers_on_line(p, out, last);
+  const char* const numbers_end = numbers_on_line(p, out, last, divisors.empty() ? nullptr : divisors.data());
   if (numbers_end == nullptr) return false;
   const char* end = numbers_end;
   while (*end == ' ' || *end == '\t') ++end;

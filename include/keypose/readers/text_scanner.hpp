@@ -158,6 +158,11 @@ inline const char* parse_plain_decimal_padded(const char* start, double& value) 
 
 }  // namespace detail
 
+/// values[k] /= divisors[k], all at once, as wide as the processor allows (AVX-512 or AVX2,
+/// chosen at load time; a division is correctly rounded at any width): the short decimals'
+/// divisions of a line or a frame. Precondition: divisors.size() >= values.size().
+void divide_each(std::span<double> values, std::span<const double> divisors);
+
 class TextScanner {
  public:
   /// Opens a file. Fails with ErrorKind::io when it cannot be opened.
@@ -235,6 +240,10 @@ class TextScanner {
   /// `out.size()` numbers as numbers_on_next_line takes them, then nothing but blanks up to the
   /// line break. Returns false, having changed nothing, for anything else.
   bool word_and_numbers_on_next_line(std::string_view word, std::span<double> out);
+  /// The same, the divisions left to the caller: each value is out[k] / divisors[k] (a
+  /// correctly rounded division, as the other form makes it), so that a reader can divide a
+  /// whole frame's values at once. Precondition: divisors.size() == out.size().
+  bool word_and_numbers_on_next_line(std::string_view word, std::span<double> out, std::span<double> divisors);
   /// Fast path: line breaks (at least one) and blanks, then a whole number of digits only
   /// (at most 18) followed by white space. Returns false, having changed nothing, otherwise.
   /// token_line() and token_column() say where it is.
@@ -303,8 +312,9 @@ class TextScanner {
   }
   NumberProblem next_number_slow(double& value, int& line_breaks);
   /// numbers_on_next_line's parse of `out.size()` numbers from `p` on one line (blanks
-  /// between them); the end, or nullptr. `last` is where the last number starts.
-  const char* numbers_on_line(const char* p, std::span<double> out, const char*& last);
+  /// between them); the end, or nullptr. `last` is where the last number starts. With
+  /// `divisors` (out.size() of them), the values are left undivided: out[k] / divisors[k].
+  const char* numbers_on_line(const char* p, std::span<double> out, const char*& last, double* divisors = nullptr);
   /// Line breaks (at least one, "\n" or "\r\n") and blanks from pos_: the first byte after
   /// them, or nullptr when there is no line break; `line_begin` and `breaks` say where the
   /// last line starts and how many there were.
