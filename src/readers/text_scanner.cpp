@@ -84,9 +84,10 @@ struct ShortDecimal {
 };
 
 /// The commonest numbers of motion data, "-17.3198", "0", "0.188093": an optional minus, 1 to
-/// 8 digits with at most one point among them (not first), then a blank or a line break.
-/// Their value is mantissa / divisor, exactly as parse_plain_decimal gives it (m / 10^f, m below
-/// 10^8, with the sign), from one conversion of all the digits at once; the caller divides. Reads 17 bytes from `p`
+/// 8 digits with at most one point among them (not first), perhaps "e-" and one to three
+/// digits, then a blank or a line break. Their value is mantissa / divisor, exactly as
+/// parse_plain_decimal gives it (m / 10^(f + e), m below 10^8, with the sign), from one
+/// conversion of all the digits at once; the caller divides. Reads up to 23 bytes from `p`
 /// (the buffer's padding allows it).
 [[gnu::always_inline]] inline ShortDecimal short_decimal(const char* p) {
   const std::uint64_t negative = *p == '-';
@@ -110,6 +111,18 @@ struct ShortDecimal {
   // The fraction's digits after the whole part's: one run of whole + fraction digits.
   digits |= ((next - zeros) & low_bytes[fraction]) << (8 * (whole & 7));
   p += static_cast<int>(point) + fraction;
+  // A negative exponent of up to three digits ("-2.43511e-015", as CMU's AMC files write the
+  // tiny values) adds to the divisor's power while it stays exact (10^22 at most), as
+  // parse_plain_decimal divides m / 10^(f - e) then.
+  int power = fraction;
+  if ((*p | 0x20) == 'e' && p[1] == '-') {
+    int e = 0, exponent_digits = 0;
+    for (const char* q = p + 2; static_cast<unsigned>(*q - '0') < 10 && exponent_digits < 4; ++q, ++exponent_digits)
+      e = e * 10 + (*q - '0');
+    if (exponent_digits == 0 || exponent_digits > 3 || fraction + e > 22) return {nullptr, 0, 0};
+    power = fraction + e;
+    p += 2 + exponent_digits;
+  }
   const char c = *p;
   if (whole == 0 || whole == 8 || count > 8 || !(c == ' ' || c == '\t' || c == '\n' || c == '\r'))
     return {nullptr, 0, 0};
@@ -127,7 +140,7 @@ struct ShortDecimal {
   bits ^= negative << 63;
   double mantissa = 0;
   std::memcpy(&mantissa, &bits, sizeof mantissa);
-  return {p, mantissa, detail::exact_powers_of_ten[fraction]};
+  return {p, mantissa, detail::exact_powers_of_ten[power]};
 }
 
 }  // namespace

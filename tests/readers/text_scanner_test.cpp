@@ -91,6 +91,40 @@ TEST(ParseNumber, EightDigitsAtATimeGivesWhatDigitByDigitGives) {
   }
 }
 
+TEST(TextScanner, NegativeExponentsOnTheNextLineGiveWhatParseNumberGives) {
+  // The short path's negative exponents ("-2.43511e-015", CMU's AMC tiny values): 1 to 4 digits
+  // (4 falls back), powers up to and past 22 (past falls back), E and e, with and without a
+  // point; bit for bit against parse_number.
+  std::mt19937_64 random(17);
+  for (int i = 0; i < 20000; ++i) {
+    const std::size_t count = 1 + random() % 12;
+    std::vector<std::string> tokens;
+    std::string text = "x\n";
+    for (std::size_t k = 0; k < count; ++k) {
+      std::string token = random() % 2 == 0 ? "-" : "";
+      const int whole = 1 + static_cast<int>(random() % 5), fraction = static_cast<int>(random() % 5);
+      for (int c = 0; c < whole; ++c) token += static_cast<char>('0' + random() % 10);
+      if (fraction > 0 || random() % 4 == 0) token += '.';
+      for (int c = 0; c < fraction; ++c) token += static_cast<char>('0' + random() % 10);
+      token += random() % 3 == 0 ? "E-" : "e-";
+      std::string exponent = std::to_string(random() % 30);
+      while (exponent.size() < 1 + random() % 4) exponent = "0" + exponent;
+      tokens.push_back(token + exponent);
+      text += tokens.back() + " ";
+    }
+    text += "\nend\n";
+    auto scanner = TextScanner::from_memory(text, "t");
+    ASSERT_EQ(scanner->token(), "x");
+    std::vector<double> got(count);
+    ASSERT_TRUE(scanner->numbers_on_next_line(got)) << text;
+    for (std::size_t k = 0; k < count; ++k) {
+      double want = 0;
+      ASSERT_EQ(parse_number(tokens[k], want), NumberProblem::none) << tokens[k];
+      ASSERT_EQ(std::memcmp(&want, &got[k], sizeof want), 0) << tokens[k];
+    }
+  }
+}
+
 TEST(TextScanner, NumbersOnTheNextLineGiveWhatParseNumberGives) {
   // numbers_on_next_line's short path (1 to 8 digits, one point) and its fall-backs against
   // parse_number, token by token, bit for bit; a line with a token parse_number refuses is
