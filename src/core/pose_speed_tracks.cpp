@@ -62,8 +62,38 @@ KEYPOSE_VECTOR_CLONES void weighted_sum(const double* const* rows, const double*
 
 }  // namespace
 
+void RootMeanSquares::add(std::vector<double>& out) {
+  if (++pending_ < 4) return;
+  const std::size_t d = dimension_;
+  const double *a = rows_.data(), *b = a + d, *c = b + d, *e = c + d;
+  double sa = 0, sb = 0, sc = 0, se = 0;
+  for (std::size_t k = 0; k < d; ++k) {
+    sa += a[k] * a[k];
+    sb += b[k] * b[k];
+    sc += c[k] * c[k];
+    se += e[k] * e[k];
+  }
+  const double n = static_cast<double>(count_);
+  for (double sum : {sa, sb, sc, se}) out.push_back(std::sqrt(sum / n));
+  pending_ = 0;
+}
+
+void RootMeanSquares::flush(std::vector<double>& out) {
+  for (std::size_t r = 0; r < pending_; ++r) {
+    const double* x = rows_.data() + r * dimension_;
+    double sum = 0;
+    for (std::size_t k = 0; k < dimension_; ++k) sum += x[k] * x[k];
+    out.push_back(std::sqrt(sum / static_cast<double>(count_)));
+  }
+  pending_ = 0;
+}
+
 PoseSpeedStream::PoseSpeedStream(std::size_t point_count, double frame_time, double sigma_seconds)
-    : dimension_(3 * point_count), point_count_(point_count), frame_time_(frame_time), smoothed_(sigma_seconds > 0) {
+    : dimension_(3 * point_count),
+      point_count_(point_count),
+      frame_time_(frame_time),
+      smoothed_(sigma_seconds > 0),
+      speeds_(3 * point_count, point_count) {
   if (smoothed_) {
     kernel_ = gaussian_kernel(sigma_seconds / frame_time);
     radius_ = static_cast<std::ptrdiff_t>(kernel_.size() / 2);
@@ -110,11 +140,8 @@ void PoseSpeedStream::speed_of(std::ptrdiff_t f, std::ptrdiff_t n) {
   const double* a = smooth_.data() + static_cast<std::size_t>(lo % 3) * dimension_;
   const double* b = smooth_.data() + static_cast<std::size_t>(hi % 3) * dimension_;
   const double step = static_cast<double>(hi - lo) * frame_time_;
-  velocity_.resize(dimension_);
-  coordinate_velocities(a, b, step, dimension_, velocity_.data());
-  double sum = 0.0;  // in coordinate order, as pose_speed() adds them
-  for (double v : velocity_) sum += v * v;
-  speed_.push_back(std::sqrt(sum / static_cast<double>(point_count_)));
+  coordinate_velocities(a, b, step, dimension_, speeds_.row());
+  speeds_.add(speed_);  // the root of the mean square, in coordinate order as pose_speed() adds them
 }
 
 void PoseSpeedStream::add(std::span<const double> pose) {
@@ -138,6 +165,7 @@ std::vector<double> PoseSpeedStream::finish() {
     if (i >= 1) speed_of(i - 1, n);
   }
   speed_of(n - 1, n);
+  speeds_.flush(speed_);
   return std::move(speed_);
 }
 
@@ -157,7 +185,7 @@ double PoseSpeedTracks::body_size() const {
 }
 
 PoseSpeedRecorder::PoseSpeedRecorder(std::vector<double> sigmas, std::size_t point_count, double frame_time)
-    : point_count_(point_count), pose_(3 * point_count) {
+    : point_count_(point_count), sizes_(3 * point_count, point_count) {
   std::sort(sigmas.begin(), sigmas.end());
   sigmas.erase(std::unique(sigmas.begin(), sigmas.end()), sigmas.end());
   for (double s : sigmas) streams_.emplace_back(point_count, frame_time, s);
@@ -175,9 +203,10 @@ void PoseSpeedRecorder::feed(std::span<const double> points) {
     for (PoseSpeedStream& s : streams_) s.add({});
     return;
   }
-  centroid_relative_pose(points, point_count_, pose_);
-  tracks_.sizes.push_back(pose_size(pose_, point_count_));
-  for (PoseSpeedStream& s : streams_) s.add(pose_);
+  const std::span<double> pose(sizes_.row(), 3 * point_count_);
+  centroid_relative_pose(points, point_count_, pose);
+  for (PoseSpeedStream& s : streams_) s.add(pose);
+  sizes_.add(tracks_.sizes);  // pose_size() of it, four poses at a time
 }
 
 void PoseSpeedRecorder::add(std::span<const double> points) {
@@ -202,6 +231,7 @@ void PoseSpeedRecorder::start_at(std::size_t first_frame) {
 
 PoseSpeedTracks PoseSpeedRecorder::finish() {
   tracks_.first_frame = std::min(tracks_.first_frame, frames_);
+  sizes_.flush(tracks_.sizes);
   for (PoseSpeedStream& s : streams_) tracks_.speeds.push_back(s.finish());
   return std::move(tracks_);
 }

@@ -23,6 +23,23 @@ void centroid_relative_pose(std::span<const double> points, std::size_t point_co
 /// (body_size() is its median over the poses).
 [[nodiscard]] double pose_size(std::span<const double> pose, std::size_t point_count);
 
+/// sqrt(sum of x^2 / count) of rows of `dimension` values, each sum added in index order from 0
+/// (as pose_size() and pose_speed() add them), four rows at a time: four independent sums,
+/// whose additions overlap instead of each waiting for the one before. Write a row at row(),
+/// then add() it; results go to `out` in row order once four are in, or at flush().
+class RootMeanSquares {
+ public:
+  RootMeanSquares(std::size_t dimension, std::size_t count)
+      : dimension_(dimension), count_(count), rows_(4 * dimension) {}
+  [[nodiscard]] double* row() { return rows_.data() + pending_ * dimension_; }
+  void add(std::vector<double>& out);
+  void flush(std::vector<double>& out);
+
+ private:
+  std::size_t dimension_, count_, pending_ = 0;
+  std::vector<double> rows_;
+};
+
 /// The pose speed of a stream of poses, one smoothing.
 class PoseSpeedStream {
  public:
@@ -56,7 +73,7 @@ class PoseSpeedStream {
   std::vector<const double*> window_;  ///< The raw poses under the kernel, for smooth().
   std::ptrdiff_t smoothed_count_ = 0;
   std::vector<double> speed_;
-  std::vector<double> velocity_;  ///< One pose's coordinate velocities, for speed_of().
+  RootMeanSquares speeds_;  ///< The velocities of the poses whose speeds are not in speed_ yet.
 };
 
 /// What the analysis pass keeps of the pose's motion (AnalysisOptions::keep.pose_speed_sigmas).
@@ -96,7 +113,7 @@ class PoseSpeedRecorder {
   std::size_t point_count_;
   PoseSpeedTracks tracks_;
   std::vector<PoseSpeedStream> streams_;
-  std::vector<double> pose_;
+  RootMeanSquares sizes_;     ///< The centred poses whose sizes are not in tracks_.sizes yet.
   std::vector<double> held_;  ///< The points of frames that came before start_at().
   std::size_t frames_ = 0;
   bool started_ = false;
