@@ -19,10 +19,10 @@ void centroid_relative_pose(std::span<const double> p, std::size_t j, std::span<
     for (std::size_t a = 0; a < 3; ++a) row[3 * q + a] = p[3 * q + a] - c[a];
 }
 
-double pose_size(std::span<const double> pose, std::size_t point_count) {
+double root_mean_square(std::span<const double> values, std::size_t count) {
   double sum = 0;
-  for (double x : pose) sum += x * x;
-  return std::sqrt(sum / static_cast<double>(point_count));
+  for (double x : values) sum += x * x;
+  return std::sqrt(sum / static_cast<double>(count));
 }
 
 namespace {
@@ -80,10 +80,7 @@ void RootMeanSquares::add(std::vector<double>& out) {
 
 void RootMeanSquares::flush(std::vector<double>& out) {
   for (std::size_t r = 0; r < pending_; ++r) {
-    const double* x = rows_.data() + r * dimension_;
-    double sum = 0;
-    for (std::size_t k = 0; k < dimension_; ++k) sum += x[k] * x[k];
-    out.push_back(std::sqrt(sum / static_cast<double>(count_)));
+    out.push_back(root_mean_square(std::span<const double>(rows_).subspan(r * dimension_, dimension_), count_));
   }
   pending_ = 0;
 }
@@ -206,7 +203,7 @@ void PoseSpeedRecorder::feed(std::span<const double> points) {
   const std::span<double> pose(sizes_.row(), 3 * point_count_);
   centroid_relative_pose(points, point_count_, pose);
   for (PoseSpeedStream& s : streams_) s.add(pose);
-  sizes_.add(tracks_.sizes);  // pose_size() of it, four poses at a time
+  sizes_.add(tracks_.sizes);  // its size, four poses at a time
 }
 
 void PoseSpeedRecorder::add(std::span<const double> points) {

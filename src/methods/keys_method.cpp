@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 
 #include "keypose/methods/error_splits.hpp"
@@ -165,9 +164,7 @@ std::string KeysMethod::description() const {
   const std::string split = settings_.count
                                 ? "error split to " + std::to_string(*settings_.count) + " keys"
                                 : "error split at " + short_number(settings_.error_fraction) + " x pose spread";
-  char window[32];
-  std::snprintf(window, sizeof window, "%.3g", settings_.snap_window_seconds());
-  return "Keys: " + split + " (time chord), snapped within " + window +
+  return "Keys: " + split + " (time chord), snapped within " + short_number(settings_.snap_window_seconds(), 3) +
          " s to GV maxima, hold boundaries, pose dips and wrist/ankle stops";
 }
 

@@ -109,9 +109,9 @@ Result<std::size_t> requested_count(const std::string& method, std::optional<std
                          : "give --count K (or --param count=K); eval passes the number of ground-truth keyposes");
 }
 
-std::string short_number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
+std::string short_number(double value, int significant_digits) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.*g", significant_digits, value);
   return text;
 }
 

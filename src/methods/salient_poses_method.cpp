@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <limits>
 #include <queue>
 #include <string>
@@ -744,12 +743,6 @@ const MethodTable<S>& table() {
 
 namespace {
 
-std::string three_digits(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", value);
-  return text;
-}
-
 /// exact=always when it would not be refused.
 std::string exact_hint(const SalientSelection& s, const std::string& what) {
   return s.exact_bytes <= static_cast<double>(max_table_bytes) ? "; exact=always gives " + what : "";
@@ -757,7 +750,7 @@ std::string exact_hint(const SalientSelection& s, const std::string& what) {
 
 std::string approximation_note(const PoseTrajectory& trajectory, std::optional<std::size_t> k,
                                const SalientSelection& s, const std::string& unit) {
-  const auto length = [&unit](double v) { return three_digits(v) + " " + unit; };
+  const auto length = [&unit](double v) { return short_number(v, 3) + " " + unit; };
   const std::string frames = std::to_string(trajectory.pose_count) + " frames";
   const std::string keys = std::to_string(s.keys.size()) + (s.keys.size() == 1 ? " key" : " keys");
   const std::string mb = std::to_string(static_cast<long long>(std::ceil(s.exact_bytes / (1024.0 * 1024.0)))) + " MiB";
@@ -765,7 +758,7 @@ std::string approximation_note(const PoseTrajectory& trajectory, std::optional<s
     std::string note = "salient: " + frames + " and " + keys + " need " + mb +
                        " for the exact optimum; approximate selection: max error " + length(s.max_error) + ", and no " +
                        keys + (s.keys.size() == 1 ? " does" : " do") + " better than " + length(s.lower_bound);
-    if (s.lower_bound > 0) note += " (within " + three_digits(s.max_error / s.lower_bound) + "x of the optimum)";
+    if (s.lower_bound > 0) note += " (within " + short_number(s.max_error / s.lower_bound, 3) + "x of the optimum)";
     return note + exact_hint(s, "the optimum");
   }
   return "salient: " + frames + " need about " + mb + " for the exact fewest keys; approximate selection: " + keys +

@@ -436,16 +436,10 @@ namespace {
 
 }  // namespace
 
-namespace {
-
-KEYPOSE_VECTOR_CLONES void divide(double* __restrict values, const double* __restrict divisors, std::size_t n) {
-  for (std::size_t k = 0; k < n; ++k) values[k] = values[k] / divisors[k];
-}
-
-}  // namespace
-
-void divide_each(std::span<double> values, std::span<const double> divisors) {
-  divide(values.data(), divisors.data(), values.size());
+KEYPOSE_VECTOR_CLONES void divide_each(std::span<double> values, std::span<const double> divisors) {
+  double* __restrict v = values.data();
+  const double* __restrict d = divisors.data();
+  for (std::size_t k = 0; k < values.size(); ++k) v[k] = v[k] / d[k];
 }
 
 const char* TextScanner::numbers_on_line(const char* p, std::span<double> out, const char*& last,
@@ -492,7 +486,7 @@ const char* TextScanner::numbers_on_line(const char* p, std::span<double> out, c
   if (out.size() < 8) {
     for (std::size_t k = 0; k < out.size(); ++k) out[k] = out[k] / divisors[k];  // an AMC bone's few
   } else {
-    divide(out.data(), divisors, out.size());
+    divide_each(out, std::span<const double>(divisors, out.size()));
   }
   return end;
 }

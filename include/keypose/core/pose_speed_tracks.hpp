@@ -19,12 +19,13 @@ namespace keypose {
 /// pose_trajectory() computes it. `pose` has 3 point_count values.
 void centroid_relative_pose(std::span<const double> points, std::size_t point_count, std::span<double> pose);
 
-/// The root-mean-square distance of a centroid-relative pose's points from their centroid
-/// (body_size() is its median over the poses).
-[[nodiscard]] double pose_size(std::span<const double> pose, std::size_t point_count);
+/// sqrt(sum of x^2 / count), the sum added in index order from 0: a pose's size (its centred
+/// points' coordinates, count = the points: the root-mean-square distance from the centroid,
+/// whose median over the poses is body_size()) or its speed (the coordinates' velocities).
+[[nodiscard]] double root_mean_square(std::span<const double> values, std::size_t count);
 
-/// sqrt(sum of x^2 / count) of rows of `dimension` values, each sum added in index order from 0
-/// (as pose_size() and pose_speed() add them), four rows at a time: four independent sums,
+/// root_mean_square() of rows of `dimension` values (as pose_speed() and body_size() add them
+/// too), four rows at a time: four independent sums,
 /// whose additions overlap instead of each waiting for the one before. Write a row at row(),
 /// then add() it; results go to `out` in row order once four are in, or at flush().
 class RootMeanSquares {
@@ -81,7 +82,7 @@ struct PoseSpeedTracks {
   std::size_t first_frame = 0;              ///< Analysis frame of entry 0 (analysis.first_frame).
   std::vector<double> sigmas_seconds;       ///< The smoothings kept, in increasing order.
   std::vector<std::vector<double>> speeds;  ///< The pose speed of frames first_frame.. per smoothing.
-  std::vector<double> sizes;                ///< pose_size() of frames first_frame..
+  std::vector<double> sizes;                ///< The pose size (root_mean_square()) of frames first_frame..
 
   [[nodiscard]] bool empty() const { return sigmas_seconds.empty(); }
   /// The pose speed smoothed with `sigma_seconds`, or nullptr when not kept.

@@ -76,7 +76,8 @@ struct ParameterSpec {
 [[nodiscard]] Result<std::size_t> requested_count(const std::string& method, std::optional<std::size_t> parameter,
                                                   const MethodRequest& request);
 
-/// A number as parameters are written and labels show it: printf's %g.
-[[nodiscard]] std::string short_number(double value);
+/// A number as parameters are written and labels show it: printf's %g, with 6 significant
+/// digits or as many as asked (%.3g for 3).
+[[nodiscard]] std::string short_number(double value, int significant_digits = 6);
 
 }  // namespace keypose
