@@ -60,6 +60,44 @@ KEYPOSE_VECTOR_CLONES void weighted_sum(const double* const* rows, const double*
   }
 }
 
+/// weighted_sum for two consecutive poses whose windows are rows[0..taps) and rows[1..taps]
+/// of `taps + 1` rows `stride` apart: each row is loaded once for both. Each output adds its
+/// terms in weighted_sum's order (k from 0), so the numbers are weighted_sum's.
+KEYPOSE_VECTOR_CLONES void weighted_sum_pair(const double* rows, std::size_t stride, const double* weights,
+                                             std::size_t taps, std::size_t d, double* __restrict out0,
+                                             double* __restrict out1) {
+  constexpr std::size_t lanes = 6;
+  std::size_t c = 0;
+  for (; c + 8 * lanes <= d; c += 8 * lanes) {
+    Lanes a[lanes] = {}, b[lanes] = {}, v[lanes];
+    std::memcpy(v, rows + c, sizeof v);
+    Lanes w = Lanes{} + weights[0];
+    for (std::size_t l = 0; l < lanes; ++l) a[l] += w * v[l];
+    for (std::size_t k = 1; k < taps; ++k) {
+      std::memcpy(v, rows + k * stride + c, sizeof v);
+      const Lanes wa = Lanes{} + weights[k], wb = Lanes{} + weights[k - 1];
+      for (std::size_t l = 0; l < lanes; ++l) {
+        a[l] += wa * v[l];
+        b[l] += wb * v[l];
+      }
+    }
+    std::memcpy(v, rows + taps * stride + c, sizeof v);
+    w = Lanes{} + weights[taps - 1];
+    for (std::size_t l = 0; l < lanes; ++l) b[l] += w * v[l];
+    std::memcpy(out0 + c, a, sizeof a);
+    std::memcpy(out1 + c, b, sizeof b);
+  }
+  for (; c < d; ++c) {
+    double sa = 0, sb = 0;
+    for (std::size_t k = 0; k < taps; ++k) {
+      sa += weights[k] * rows[k * stride + c];
+      sb += weights[k] * rows[(k + 1) * stride + c];
+    }
+    out0[c] = sa;
+    out1[c] = sb;
+  }
+}
+
 }  // namespace
 
 void RootMeanSquares::add(std::vector<double>& out) {
@@ -99,16 +137,20 @@ PoseSpeedStream::PoseSpeedStream(std::size_t point_count, double frame_time, dou
   ring_poses_ = 2;
   while (ring_poses_ < 2 * radius_ + 2) ring_poses_ *= 2;
   window_.resize(kernel_.size());
-  ring_.resize(static_cast<std::size_t>(ring_poses_) * dimension_);
-  smooth_.resize(3 * dimension_);
+  ring_.resize(2 * static_cast<std::size_t>(ring_poses_) * dimension_);
+  smooth_.resize(smoothed_slots * dimension_);
 }
 
 const double* PoseSpeedStream::raw(std::ptrdiff_t frame) const {
   return ring_.data() + static_cast<std::size_t>(frame & (ring_poses_ - 1)) * dimension_;
 }
 
+double* PoseSpeedStream::smoothed(std::ptrdiff_t frame) {
+  return smooth_.data() + static_cast<std::size_t>(frame % smoothed_slots) * dimension_;
+}
+
 void PoseSpeedStream::smooth(std::ptrdiff_t i, std::ptrdiff_t n) {
-  double* out = smooth_.data() + static_cast<std::size_t>(i % 3) * dimension_;
+  double* out = smoothed(i);
   if (!smoothed_) {
     std::copy_n(raw(i), dimension_, out);
     return;
@@ -119,6 +161,12 @@ void PoseSpeedStream::smooth(std::ptrdiff_t i, std::ptrdiff_t n) {
     window_[static_cast<std::size_t>(k + radius_)] = raw(at);
   }
   weighted_sum(window_.data(), kernel_.data(), kernel_.size(), dimension_, out);
+}
+
+void PoseSpeedStream::smooth_pair(std::ptrdiff_t i) {
+  // Rows i - radius .. i + 1 + radius, in order in the ring's second copy (at most ring_poses_ rows).
+  weighted_sum_pair(raw(i - radius_), dimension_, kernel_.data(), kernel_.size(), dimension_, smoothed(i),
+                    smoothed(i + 1));
 }
 
 namespace {
@@ -134,19 +182,30 @@ KEYPOSE_VECTOR_CLONES void coordinate_velocities(const double* a, const double* 
 
 void PoseSpeedStream::speed_of(std::ptrdiff_t f, std::ptrdiff_t n) {
   const std::ptrdiff_t lo = f == 0 ? 0 : f - 1, hi = f + 1 == n ? f : f + 1;
-  const double* a = smooth_.data() + static_cast<std::size_t>(lo % 3) * dimension_;
-  const double* b = smooth_.data() + static_cast<std::size_t>(hi % 3) * dimension_;
   const double step = static_cast<double>(hi - lo) * frame_time_;
-  coordinate_velocities(a, b, step, dimension_, speeds_.row());
+  coordinate_velocities(smoothed(lo), smoothed(hi), step, dimension_, speeds_.row());
   speeds_.add(speed_);  // the root of the mean square, in coordinate order as pose_speed() adds them
 }
 
 void PoseSpeedStream::add(std::span<const double> pose) {
-  std::copy_n(pose.data(), dimension_, const_cast<double*>(raw(count_)));
+  // Each pose twice, ring_poses_ apart, so that any ring_poses_ consecutive poses are in order.
+  double* slot = const_cast<double*>(raw(count_));
+  std::copy_n(pose.data(), dimension_, slot);
+  std::copy_n(pose.data(), dimension_, slot + static_cast<std::size_t>(ring_poses_) * dimension_);
   ++count_;
-  // Pose count_ - 1 - radius_ now has its whole window; the pose before it, both neighbours.
-  const std::ptrdiff_t i = count_ - 1 - radius_;
-  if (i < 0) return;
+  // Poses up to count_ - 1 - radius_ have their whole window; the speed of a pose needs both
+  // neighbours smoothed. Past the start's mirrored windows, poses are smoothed two at a time.
+  const std::ptrdiff_t ready = count_ - radius_;  // poses [0, ready) can be smoothed
+  const std::ptrdiff_t i = smoothed_count_;
+  if (smoothed_ && i >= radius_) {
+    if (i + 2 > ready) return;
+    smooth_pair(i);
+    smoothed_count_ = i + 2;
+    if (i >= 1) speed_of(i - 1, -1);
+    speed_of(i, -1);
+    return;
+  }
+  if (i >= ready) return;
   smooth(i, -1);
   smoothed_count_ = i + 1;
   if (i >= 1) speed_of(i - 1, -1);

@@ -1,9 +1,41 @@
 #include "keypose/core/smoothing.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
+
+#include "vector_clones.hpp"
 
 namespace keypose {
+
+namespace {
+
+typedef double Lanes __attribute__((vector_size(64)));  ///< Eight doubles, lane by lane (as in pose_speed_tracks.cpp).
+
+/// out[i] = the sum over k of kernel[k] x[i + k] for i in [0, count), added in k order from 0:
+/// eight outputs at a time, one per lane, each with the plain loop's terms in its order (no
+/// FMA: core builds with -ffp-contract=off), so every clone gives the plain loop's numbers.
+KEYPOSE_VECTOR_CLONES void windowed_sums(const double* x, const double* kernel, std::size_t taps, std::size_t count,
+                                         double* __restrict out) {
+  std::size_t i = 0;
+  for (; i + 8 <= count; i += 8) {
+    Lanes sum = {};
+    for (std::size_t k = 0; k < taps; ++k) {
+      Lanes v;
+      std::memcpy(&v, x + i + k, sizeof v);
+      sum += kernel[k] * v;
+    }
+    std::memcpy(out + i, &sum, sizeof sum);
+  }
+  for (; i < count; ++i) {
+    double sum = 0;
+    for (std::size_t k = 0; k < taps; ++k) sum += kernel[k] * x[i + k];
+    out[i] = sum;
+  }
+}
+
+}  // namespace
 
 std::ptrdiff_t mirrored_index(std::ptrdiff_t i, std::ptrdiff_t n) {
   const std::ptrdiff_t period = 2 * n;
@@ -32,19 +64,21 @@ std::vector<double> gaussian_smooth(std::span<const double> signal, double sigma
   const auto radius = static_cast<std::ptrdiff_t>(kernel.size() / 2);
 
   const auto n = static_cast<std::ptrdiff_t>(signal.size());
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    double sum = 0;
-    if (i >= radius && i + radius < n) {
-      // Inside: no mirroring, the same terms in the same order.
-      const double* x = signal.data() + (i - radius);
-      for (std::size_t k = 0; k < kernel.size(); ++k) sum += kernel[k] * x[k];
-    } else {
-      for (std::ptrdiff_t k = -radius; k <= radius; ++k) {
-        sum += kernel[static_cast<std::size_t>(k + radius)] * signal[mirrored_index(i + k, n)];
-      }
-    }
-    out[i] = sum;
+  // Inside [lo, hi): no mirroring, the same terms in the same order, eight at a time.
+  const std::ptrdiff_t lo = std::min(radius, n), hi = std::max(lo, n - radius);
+  if (hi > lo) {
+    windowed_sums(signal.data() + (lo - radius), kernel.data(), kernel.size(), static_cast<std::size_t>(hi - lo),
+                  out.data() + lo);
   }
+  auto mirrored_sum = [&](std::ptrdiff_t i) {
+    double sum = 0;
+    for (std::ptrdiff_t k = -radius; k <= radius; ++k) {
+      sum += kernel[static_cast<std::size_t>(k + radius)] * signal[mirrored_index(i + k, n)];
+    }
+    return sum;
+  };
+  for (std::ptrdiff_t i = 0; i < lo; ++i) out[i] = mirrored_sum(i);
+  for (std::ptrdiff_t i = hi; i < n; ++i) out[i] = mirrored_sum(i);
   return out;
 }
 

@@ -48,5 +48,27 @@ TEST(GaussianSmooth, ShortSignalLongerThanKernelRadiusIsSafe) {
   for (double v : out) EXPECT_NEAR(v, 2.0, 0.2);
 }
 
+TEST(GaussianSmooth, IsTheDefiningSumBitForBitAtEveryLength) {
+  // The definition, term by term in kernel order, every sample through the mirror; the
+  // vectorised inside must give exactly these numbers (no FMA, the same order).
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-50, 50);
+  for (const double sigma : {0.4, 2.0, 6.0}) {
+    const std::vector<double> kernel = gaussian_kernel(sigma);
+    const auto radius = static_cast<std::ptrdiff_t>(kernel.size() / 2);
+    for (std::ptrdiff_t n = 2; n <= 90; ++n) {
+      std::vector<double> s(static_cast<std::size_t>(n));
+      for (double& v : s) v = u(rng);
+      const std::vector<double> out = gaussian_smooth(s, sigma);
+      for (std::ptrdiff_t i = 0; i < n; ++i) {
+        double sum = 0;
+        for (std::ptrdiff_t k = -radius; k <= radius; ++k)
+          sum += kernel[static_cast<std::size_t>(k + radius)] * s[mirrored_index(i + k, n)];
+        ASSERT_EQ(out[i], sum) << "sigma " << sigma << ", n " << n << ", i " << i;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace keypose

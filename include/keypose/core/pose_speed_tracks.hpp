@@ -56,8 +56,12 @@ class PoseSpeedStream {
 
  private:
   [[nodiscard]] const double* raw(std::ptrdiff_t frame) const;
+  /// Where smoothed pose `frame` is (one of the last smoothed_slots).
+  [[nodiscard]] double* smoothed(std::ptrdiff_t frame);
   /// Smooths pose `frame` of `n` poses (n < 0: the end is not known yet, and the window does not reach it).
   void smooth(std::ptrdiff_t frame, std::ptrdiff_t n);
+  /// Smooths poses `frame` and `frame` + 1, whose windows lie in the poses seen (frame >= radius).
+  void smooth_pair(std::ptrdiff_t frame);
   /// The speed of pose `frame` from its smoothed neighbours, when `n` poses are known to exist.
   void speed_of(std::ptrdiff_t frame, std::ptrdiff_t n);
 
@@ -69,8 +73,11 @@ class PoseSpeedStream {
   std::ptrdiff_t radius_ = 0;
   std::ptrdiff_t count_ = 0;
   std::ptrdiff_t ring_poses_;
-  std::vector<double> ring_;           ///< The last ring_poses_ (a power of 2) raw poses, pose f at f % ring_poses_.
-  std::vector<double> smooth_;         ///< The last 3 smoothed poses, pose f at f % 3.
+  /// The last ring_poses_ (a power of 2) raw poses, pose f at f % ring_poses_ and again
+  /// ring_poses_ later, so that a window of poses is rows in order from its first.
+  std::vector<double> ring_;
+  static constexpr std::ptrdiff_t smoothed_slots = 4;  ///< A pair and the pose before it, and the one before that.
+  std::vector<double> smooth_;         ///< The last smoothed_slots smoothed poses, pose f at f % smoothed_slots.
   std::vector<const double*> window_;  ///< The raw poses under the kernel, for smooth().
   std::ptrdiff_t smoothed_count_ = 0;
   std::vector<double> speed_;
