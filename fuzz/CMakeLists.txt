@@ -10,7 +10,8 @@ add_custom_target(fuzz)
 # NAME: fuzz_NAME.cpp, seeds in seeds/NAME, kept crashes in regressions/NAME; LIBRARY: what it reads with.
 function(keypose_add_fuzzer name library)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
-  target_link_libraries(fuzz_${name} PRIVATE ${library} keypose_warnings)
+  # Assimp built in (keypose_assimp_backend), so that the coverage sees it without a plugin.
+  target_link_libraries(fuzz_${name} PRIVATE ${library} keypose_assimp_backend keypose_warnings)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   add_dependencies(fuzz fuzz_${name})
   add_test(NAME fuzz.${name}

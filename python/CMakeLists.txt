@@ -22,7 +22,9 @@ set_target_properties(keypose_python PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
 target_compile_features(keypose_python PRIVATE cxx_std_20)
-target_link_libraries(keypose_python PRIVATE keypose_app fmt::fmt keypose_warnings)
+# Assimp built in (keypose_assimp_backend): a Python process pays for loading it once, and the
+# installed package needs no plugin beside it.
+target_link_libraries(keypose_python PRIVATE keypose_app keypose_assimp_backend fmt::fmt keypose_warnings)
 # The libraries' symbols stay inside the module: calls between them bind at link time, as in
 # the keypose executable (no interposable PLT calls), and nothing clashes with other modules.
 target_link_options(keypose_python PRIVATE -Wl,--exclude-libs,ALL)

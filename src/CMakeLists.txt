@@ -48,8 +48,11 @@ keypose_add_library(io SOURCES
 )
 
 # FBX and glTF through Assimp (libassimp-dev), private to the readers: no header of keypose
-# names an Assimp type.
+# names an Assimp type. Only readers/assimp_backend.cpp calls into Assimp: the programs that
+# link keypose_assimp_backend have it built in, the others (the keypose command) load it from
+# the plugin libkeypose_assimp.so the first time a scene is read (readers/assimp_backend.hpp).
 keypose_add_library(readers SOURCES
+  readers/assimp_loader.cpp
   readers/amc_reader.cpp
   readers/asf_cache.cpp
   readers/asf_reader.cpp
@@ -70,8 +73,20 @@ keypose_add_library(readers SOURCES
   readers/scene_structure.cpp
   readers/text_scanner.cpp
   PUBLIC keypose_core
-  PRIVATE keypose_io fmt::fmt assimp::assimp
+  PRIVATE keypose_io fmt::fmt ${CMAKE_DL_LIBS}
 )
+# The scene readers read aiScene's plain structures (headers only).
+target_include_directories(keypose_readers PRIVATE $<TARGET_PROPERTY:assimp::assimp,INTERFACE_INCLUDE_DIRECTORIES>)
+
+add_library(keypose_assimp_backend OBJECT readers/assimp_backend.cpp)
+target_link_libraries(keypose_assimp_backend PUBLIC assimp::assimp PRIVATE keypose_warnings)
+add_library(keypose_assimp MODULE)
+target_link_libraries(keypose_assimp PRIVATE keypose_assimp_backend)
+install(TARGETS keypose_assimp LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/keypose)
+add_dependencies(keypose_readers keypose_assimp)  # so that every program built here finds it
+file(RELATIVE_PATH plugin_dir_from_bindir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/keypose)
+set_source_files_properties(readers/assimp_loader.cpp PROPERTIES COMPILE_DEFINITIONS
+  "KEYPOSE_ASSIMP_PLUGIN_NAME=\"$<TARGET_FILE_NAME:keypose_assimp>\";KEYPOSE_PLUGIN_DIR_FROM_BINDIR=\"${plugin_dir_from_bindir}\";KEYPOSE_PLUGIN_INSTALL_DIR=\"${CMAKE_INSTALL_FULL_LIBDIR}/keypose\";KEYPOSE_ASSIMP_PLUGIN_BUILT=\"$<TARGET_FILE:keypose_assimp>\"")
 
 keypose_add_library(methods SOURCES
   methods/body_axes.cpp

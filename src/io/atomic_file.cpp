@@ -22,9 +22,10 @@ constexpr std::size_t slot_count = 64;
 constexpr std::size_t path_capacity = 4096;
 struct Slot {
   std::atomic<int> state{0};  // 0 free, 1 being filled, 2 holds a path
-  char path[path_capacity];
+  char path[path_capacity] = {};
 };
-std::array<Slot, slot_count> slots;
+// Constant-initialised (zeros in .bss): no start-up code writes its 64 pages.
+constinit std::array<Slot, slot_count> slots{};
 
 // A file being created is not in a slot yet. So that an interrupt on one thread cannot miss
 // a file another thread is creating, creation happens with signals blocked on its thread and

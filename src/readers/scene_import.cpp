@@ -7,12 +7,9 @@
 #include <fstream>
 #include <vector>
 
-#include <assimp/DefaultIOSystem.h>
-#include <assimp/MemoryIOWrapper.h>
-#include <assimp/config.h>
-#include <assimp/postprocess.h>
 #include <fmt/format.h>
 
+#include "assimp_loader.hpp"
 #include "gltf_interpolation.hpp"
 #include "keypose/core/file_names.hpp"
 #include "scene_structure.hpp"
@@ -157,34 +154,8 @@ std::string glb_json(const std::string& bytes) {
   return bytes.substr(20, static_cast<std::size_t>(length));
 }
 
-/// Serves the file already in memory to Assimp, and other files (external glTF buffers)
-/// from disk only when reading from a path.
-class BufferIOSystem final : public Assimp::DefaultIOSystem {
- public:
-  BufferIOSystem(std::string main, const std::string& bytes, bool allow_disk)
-      : main_(std::move(main)), bytes_(bytes), allow_disk_(allow_disk) {}
-
-  bool Exists(const char* file) const override {
-    if (is_main(file)) return true;
-    return allow_disk_ && DefaultIOSystem::Exists(file);
-  }
-  Assimp::IOStream* Open(const char* file, const char* mode) override {
-    if (is_main(file)) {
-      return new Assimp::MemoryIOStream(reinterpret_cast<const std::uint8_t*>(bytes_.data()), bytes_.size(), false);
-    }
-    if (!allow_disk_) return nullptr;
-    return DefaultIOSystem::Open(file, mode);
-  }
-  void Close(Assimp::IOStream* stream) override { delete stream; }
-
- private:
-  [[nodiscard]] bool is_main(const char* file) const { return file != nullptr && main_ == file; }
-
-  std::string main_;
-  const std::string& bytes_;
-  bool allow_disk_;
-};
-
+/// Checks the bytes (format, nesting, hierarchy) before Assimp sees them, then imports them;
+/// other files (external glTF buffers) come from disk only when reading from a path.
 Result<ImportedScene> import_checked(std::string bytes, const std::string& name, bool allow_disk) {
   const SceneFormat format = sniff_scene_format(std::string_view(bytes).substr(0, scene_sniff_bytes));
   if (Status st = check_name_and_content(name, format); !st) return std::move(st).error();
@@ -208,28 +179,12 @@ Result<ImportedScene> import_checked(std::string bytes, const std::string& name,
       gltf ? gltf_hierarchy_problem(out.gltf) : fbx_hierarchy_problem(bytes, format == SceneFormat::fbx_binary);
   if (hierarchy) return file_error(ErrorKind::bad_input, name, *hierarchy, "the file is damaged");
 
-  out.importer = std::make_unique<Assimp::Importer>();
-  Assimp::Importer& importer = *out.importer;
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_MATERIALS, false);
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_ALL_MATERIALS, false);
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_TEXTURES, false);
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_WEIGHTS, false);
-  auto io = std::make_unique<BufferIOSystem>(name, bytes, allow_disk);
-  importer.SetIOHandler(io.get());
-  const aiScene* scene = nullptr;
+  Result<const AssimpBackend*> backend = assimp_backend(name);
+  if (!backend) return std::move(backend).error();
+  void* owner = nullptr;
   std::string failure;
-  try {
-    scene = importer.ReadFile(name, aiProcess_ValidateDataStructure);
-    if (scene == nullptr) failure = importer.GetErrorString();
-  } catch (const std::exception& e) {
-    failure = e.what();
-  } catch (...) {
-    failure = "unknown exception";
-  }
-  // The buffer goes away with this function; nothing Assimp keeps points into it. With
-  // nullptr the importer returns to its default IO system and leaves ours to us.
-  importer.SetIOHandler(nullptr);
-  io.reset();
+  const aiScene* scene = (*backend)->import(bytes, name, allow_disk, &owner, &failure);
+  if (scene != nullptr) out.owner = std::shared_ptr<void>(owner, (*backend)->release);
   if (scene == nullptr) {
     if (failure.size() > 300) failure = failure.substr(0, 300) + "...";
     const bool old_fbx = failure.find("old format version") != std::string::npos;

@@ -1,5 +1,5 @@
 // Internal to the scene readers: a file read once into memory, checked, and handed to
-// Assimp. The importer owns the aiScene, so it travels with it.
+// Assimp (assimp_backend.hpp). The importer owns the aiScene, so it travels with it.
 #pragma once
 
 #include <memory>
@@ -7,7 +7,6 @@
 #include <string_view>
 
 #include <assimp/scene.h>
-#include <assimp/Importer.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -23,8 +22,8 @@ inline constexpr std::size_t scene_max_file_bytes = std::size_t{1} << 30;
 inline constexpr int scene_max_nesting = 64;
 
 struct ImportedScene {
-  std::unique_ptr<Assimp::Importer> importer;
-  const aiScene* scene = nullptr;  ///< Owned by importer.
+  std::shared_ptr<void> owner;     ///< The importer, which owns the scene.
+  const aiScene* scene = nullptr;  ///< Owned by owner.
   SceneFormat format = SceneFormat::unknown;
   std::string file;     ///< As given, for messages.
   nlohmann::json gltf;  ///< A glTF file's JSON without long strings (for what Assimp drops), else null.

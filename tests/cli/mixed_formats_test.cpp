@@ -3,6 +3,7 @@
 // generator, the BVH by `keypose export` from the bundled AMC.
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -40,6 +41,19 @@ TEST(MixedFormats, OneBatchReadsBvhAmcFbxAndGltf) {
   // In sorted path order: cmu/07_01.amc, walk.bvh, wave.fbx, wave.gltf (the ASF is no motion).
   EXPECT_EQ(formats, (std::vector<std::string>{"asf/amc", "bvh", "fbx", "gltf"}));
   fs::remove_all(dir);
+}
+
+TEST(MixedFormats, TheCommandLoadsAssimpOnlyToReadAScene) {
+  // Linked, Assimp would be loaded (and its relocations paid, about 4 ms) by every run; the
+  // batch above reads FBX and glTF through the plugin instead.
+  FILE* pipe = ::popen(("ldd '" + std::string(KEYPOSE_BINARY) + "' 2>&1").c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string libraries;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) libraries.append(buffer, n);
+  ASSERT_EQ(::pclose(pipe), 0) << libraries;
+  EXPECT_NE(libraries.find("libc.so"), std::string::npos) << libraries;
+  EXPECT_EQ(libraries.find("libassimp"), std::string::npos) << libraries;
 }
 
 }  // namespace

@@ -65,7 +65,7 @@ if(MODE STREQUAL "install")
   foreach(f ${LIBDIR}/cmake/keypose/keyposeConfig.cmake ${LIBDIR}/cmake/keypose/keyposeConfigVersion.cmake
             ${LIBDIR}/cmake/keypose/keyposeTargets.cmake include/keypose/core/error.hpp
             include/keypose/core/version.hpp include/keypose/readers/motion_file.hpp
-            include/keypose/render/curve_plot.hpp bin/keypose)
+            include/keypose/render/curve_plot.hpp bin/keypose ${LIBDIR}/keypose/libkeypose_assimp.so)
     if(NOT EXISTS ${prefix}/${f})
       message(FATAL_ERROR "not installed: ${f}")
     endif()
