@@ -21,8 +21,10 @@ std::vector<double> gv_extrema_signal(std::span<const double> gv, std::size_t fi
                                       const GvKeyposeSettings& settings) {
   if (first_frame >= gv.size()) return {};
   std::vector<double> log_gv = log_generalized_variance(gv.subspan(first_frame));
-  if (settings.is_literal() || settings.smoothing_sigma_seconds <= 0) return log_gv;
-  return gaussian_smooth(log_gv, settings.smoothing_sigma_seconds / frame_time);
+  if (!settings.is_literal() && settings.smoothing_sigma_seconds > 0) {
+    gaussian_smooth_in_place(log_gv, settings.smoothing_sigma_seconds / frame_time);
+  }
+  return log_gv;
 }
 
 std::vector<Keypose> extract_gv_keyposes(std::span<const double> gv, std::size_t first_frame, double frame_time,

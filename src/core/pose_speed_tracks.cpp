@@ -232,14 +232,6 @@ const std::vector<double>* PoseSpeedTracks::speed(double sigma_seconds) const {
   return nullptr;
 }
 
-double PoseSpeedTracks::body_size() const {
-  if (sizes.empty()) return 0;
-  std::vector<double> copy = sizes;
-  const auto mid = copy.begin() + static_cast<std::ptrdiff_t>(copy.size() / 2);
-  std::nth_element(copy.begin(), mid, copy.end());
-  return *mid;
-}
-
 PoseSpeedRecorder::PoseSpeedRecorder(std::vector<double> sigmas, std::size_t point_count, double frame_time)
     : point_count_(point_count), sizes_(3 * point_count, point_count) {
   std::sort(sigmas.begin(), sigmas.end());
@@ -249,20 +241,20 @@ PoseSpeedRecorder::PoseSpeedRecorder(std::vector<double> sigmas, std::size_t poi
 }
 
 void PoseSpeedRecorder::reserve(std::size_t frames) {
-  tracks_.sizes.reserve(frames);
+  pose_sizes_.reserve(frames);
   for (PoseSpeedStream& s : streams_) s.reserve(frames);
 }
 
 void PoseSpeedRecorder::feed(std::span<const double> points) {
   if (point_count_ == 0) {
-    tracks_.sizes.push_back(0);
+    pose_sizes_.push_back(0);
     for (PoseSpeedStream& s : streams_) s.add({});
     return;
   }
   const std::span<double> pose(sizes_.row(), 3 * point_count_);
   centroid_relative_pose(points, point_count_, pose);
   for (PoseSpeedStream& s : streams_) s.add(pose);
-  sizes_.add(tracks_.sizes);  // its size, four poses at a time
+  sizes_.add(pose_sizes_);  // its size, four poses at a time
 }
 
 void PoseSpeedRecorder::add(std::span<const double> points) {
@@ -287,7 +279,14 @@ void PoseSpeedRecorder::start_at(std::size_t first_frame) {
 
 PoseSpeedTracks PoseSpeedRecorder::finish() {
   tracks_.first_frame = std::min(tracks_.first_frame, frames_);
-  sizes_.flush(tracks_.sizes);
+  sizes_.flush(pose_sizes_);
+  // The median (as body_size() takes it) in place: the sizes are not needed in frame order.
+  if (!pose_sizes_.empty()) {
+    const auto mid = pose_sizes_.begin() + static_cast<std::ptrdiff_t>(pose_sizes_.size() / 2);
+    std::nth_element(pose_sizes_.begin(), mid, pose_sizes_.end());
+    tracks_.median_size = *mid;
+  }
+  pose_sizes_ = {};  // its pages for what comes next
   for (PoseSpeedStream& s : streams_) tracks_.speeds.push_back(s.finish());
   return std::move(tracks_);
 }

@@ -10,6 +10,9 @@ PostureSample::PostureSample(std::span<const BodyTrack> columns, std::size_t cap
       capacity_(std::max<std::size_t>(capacity, 2)) {
   column_.fill(-1);
   for (std::size_t c = 0; c < columns_.size(); ++c) column_[track_index(columns_[c])] = static_cast<int>(c);
+  // Room for a full sample at once: growing would touch about twice its pages.
+  frames_.reserve(capacity_);
+  positions_.reserve(capacity_ * stride_);
 }
 
 PostureSample PostureSample::of_tracks(const BodyTracks& tracks, std::size_t first_frame, std::size_t capacity) {

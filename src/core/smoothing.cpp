@@ -59,27 +59,49 @@ std::vector<double> gaussian_kernel(double sigma_samples) {
 
 std::vector<double> gaussian_smooth(std::span<const double> signal, double sigma_samples) {
   std::vector<double> out(signal.begin(), signal.end());
-  if (sigma_samples <= 0 || signal.size() < 2) return out;
-  const std::vector<double> kernel = gaussian_kernel(sigma_samples);
-  const auto radius = static_cast<std::ptrdiff_t>(kernel.size() / 2);
+  gaussian_smooth_in_place(out, sigma_samples);
+  return out;
+}
 
+void gaussian_smooth_in_place(std::span<double> signal, double sigma_samples) {
+  if (sigma_samples <= 0 || signal.size() < 2) return;
+  const std::vector<double> kernel = gaussian_kernel(sigma_samples);
+  const std::size_t taps = kernel.size(), r = taps / 2;
   const auto n = static_cast<std::ptrdiff_t>(signal.size());
-  // Inside [lo, hi): no mirroring, the same terms in the same order, eight at a time.
-  const std::ptrdiff_t lo = std::min(radius, n), hi = std::max(lo, n - radius);
-  if (hi > lo) {
-    windowed_sums(signal.data() + (lo - radius), kernel.data(), kernel.size(), static_cast<std::size_t>(hi - lo),
-                  out.data() + lo);
-  }
-  auto mirrored_sum = [&](std::ptrdiff_t i) {
+  // The sum at i over the mirrored signal, in kernel order, the original samples from `at`.
+  auto mirrored_sum = [&](std::ptrdiff_t i, auto at) {
     double sum = 0;
-    for (std::ptrdiff_t k = -radius; k <= radius; ++k) {
-      sum += kernel[static_cast<std::size_t>(k + radius)] * signal[mirrored_index(i + k, n)];
+    for (std::ptrdiff_t k = -static_cast<std::ptrdiff_t>(r); k <= static_cast<std::ptrdiff_t>(r); ++k) {
+      sum += kernel[static_cast<std::size_t>(k) + r] * at(mirrored_index(i + k, n));
     }
     return sum;
   };
-  for (std::ptrdiff_t i = 0; i < lo; ++i) out[i] = mirrored_sum(i);
-  for (std::ptrdiff_t i = hi; i < n; ++i) out[i] = mirrored_sum(i);
-  return out;
+  if (signal.size() < 4 * r + 2) {  // short: every window mirrors; from a copy
+    const std::vector<double> original(signal.begin(), signal.end());
+    for (std::ptrdiff_t i = 0; i < n; ++i) signal[i] = mirrored_sum(i, [&](std::ptrdiff_t j) { return original[j]; });
+    return;
+  }
+  // The ends' originals, for their mirrored windows (written last); the inside [r, n - r) block
+  // by block from a window of originals: the block's own (not yet overwritten) and, carried
+  // from the block before, the 2 r that precede it and start it.
+  const std::size_t size = signal.size(), tail_from = size - 2 * r;
+  const std::vector<double> head(signal.begin(), signal.begin() + static_cast<std::ptrdiff_t>(2 * r));
+  const std::vector<double> tail(signal.begin() + static_cast<std::ptrdiff_t>(tail_from), signal.end());
+  constexpr std::size_t block = 1024;
+  std::vector<double> window(block + 2 * r);
+  std::copy(head.begin(), head.end(), window.begin());
+  for (std::size_t from = r; from < size - r; from += block) {
+    const std::size_t count = std::min(block, size - r - from);
+    std::copy_n(signal.data() + from + r, count, window.data() + 2 * r);
+    windowed_sums(window.data(), kernel.data(), taps, count, signal.data() + from);
+    std::copy_n(window.data() + count, 2 * r, window.data());  // originals [to - r, to + r)
+  }
+  auto original_end = [&](std::ptrdiff_t j) {
+    const auto u = static_cast<std::size_t>(j);
+    return u < 2 * r ? head[u] : tail[u - tail_from];
+  };
+  for (std::size_t i = 0; i < r; ++i) signal[i] = mirrored_sum(static_cast<std::ptrdiff_t>(i), original_end);
+  for (std::size_t i = size - r; i < size; ++i) signal[i] = mirrored_sum(static_cast<std::ptrdiff_t>(i), original_end);
 }
 
 }  // namespace keypose

@@ -50,13 +50,18 @@ TEST(GaussianSmooth, ShortSignalLongerThanKernelRadiusIsSafe) {
 
 TEST(GaussianSmooth, IsTheDefiningSumBitForBitAtEveryLength) {
   // The definition, term by term in kernel order, every sample through the mirror; the
-  // vectorised inside must give exactly these numbers (no FMA, the same order).
+  // vectorised inside, block by block in place, must give exactly these numbers (no FMA, the
+  // same order).
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-50, 50);
   for (const double sigma : {0.4, 2.0, 6.0}) {
     const std::vector<double> kernel = gaussian_kernel(sigma);
     const auto radius = static_cast<std::ptrdiff_t>(kernel.size() / 2);
-    for (std::ptrdiff_t n = 2; n <= 90; ++n) {
+    std::vector<std::ptrdiff_t> lengths;
+    for (std::ptrdiff_t n = 2; n <= 110; ++n) lengths.push_back(n);
+    // Around the block size of the in-place inside (1024), and several blocks.
+    for (std::ptrdiff_t n : {1000, 1040, 1041, 1042, 1072, 1073, 2100, 3001}) lengths.push_back(n);
+    for (const std::ptrdiff_t n : lengths) {
       std::vector<double> s(static_cast<std::size_t>(n));
       for (double& v : s) v = u(rng);
       const std::vector<double> out = gaussian_smooth(s, sigma);

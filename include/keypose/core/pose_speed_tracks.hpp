@@ -89,13 +89,13 @@ struct PoseSpeedTracks {
   std::size_t first_frame = 0;              ///< Analysis frame of entry 0 (analysis.first_frame).
   std::vector<double> sigmas_seconds;       ///< The smoothings kept, in increasing order.
   std::vector<std::vector<double>> speeds;  ///< The pose speed of frames first_frame.. per smoothing.
-  std::vector<double> sizes;                ///< The pose size (root_mean_square()) of frames first_frame..
+  double median_size = 0;                   ///< The median pose size (root_mean_square()) of frames first_frame..
 
   [[nodiscard]] bool empty() const { return sigmas_seconds.empty(); }
   /// The pose speed smoothed with `sigma_seconds`, or nullptr when not kept.
   [[nodiscard]] const std::vector<double>* speed(double sigma_seconds) const;
   /// The median pose size, as body_size() gives it; 0 when there are no poses.
-  [[nodiscard]] double body_size() const;
+  [[nodiscard]] double body_size() const { return median_size; }
 };
 
 /// Builds PoseSpeedTracks from the frames' body points as they come, from a first frame that
@@ -121,8 +121,9 @@ class PoseSpeedRecorder {
   std::size_t point_count_;
   PoseSpeedTracks tracks_;
   std::vector<PoseSpeedStream> streams_;
-  RootMeanSquares sizes_;     ///< The centred poses whose sizes are not in tracks_.sizes yet.
-  std::vector<double> held_;  ///< The points of frames that came before start_at().
+  RootMeanSquares sizes_;           ///< The centred poses whose sizes are not in pose_sizes_ yet.
+  std::vector<double> pose_sizes_;  ///< Every pose's size, for the median at finish().
+  std::vector<double> held_;        ///< The points of frames that came before start_at().
   std::size_t frames_ = 0;
   bool started_ = false;
 };

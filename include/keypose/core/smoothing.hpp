@@ -12,6 +12,9 @@ namespace keypose {
 /// constant stays constant and no step is invented at the borders.
 /// sigma_samples <= 0 returns the signal unchanged.
 [[nodiscard]] std::vector<double> gaussian_smooth(std::span<const double> signal, double sigma_samples);
+/// gaussian_smooth in place, bit for bit, with a few kilobytes beside the signal instead of a
+/// second one (a long take's curve: no fresh pages to touch).
+void gaussian_smooth_in_place(std::span<double> signal, double sigma_samples);
 
 /// gaussian_smooth's weights for offsets -radius..radius (radius = ceil(4 sigma)), normalised
 /// to sum 1, for code that applies the same smoothing to a stream. Precondition: sigma > 0.
