@@ -1,5 +1,5 @@
 # What `cmake --install` puts in the prefix: the libraries of keypose_add_library() with their
-# headers, the `keypose` tool, and the CMake package (keyposeConfig.cmake, its version file and
+# headers, the `keypose` tool, its Assimp plugin (lib/keypose/), and the CMake package (keyposeConfig.cmake, its version file and
 # the exported targets keypose::core, keypose::readers, ...), so that a project can say
 #   find_package(keypose 0.1 REQUIRED)
 #   target_link_libraries(app PRIVATE keypose::readers)
@@ -15,6 +15,8 @@ install(TARGETS ${keypose_libraries} keypose
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The Assimp plugin, where keypose::readers looks for it (src/readers/assimp_loader.cpp).
+install(TARGETS keypose_assimp LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/keypose)
 install(EXPORT keypose-targets
   NAMESPACE keypose::
   FILE keyposeTargets.cmake

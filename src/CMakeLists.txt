@@ -82,7 +82,6 @@ add_library(keypose_assimp_backend OBJECT readers/assimp_backend.cpp)
 target_link_libraries(keypose_assimp_backend PUBLIC assimp::assimp PRIVATE keypose_warnings)
 add_library(keypose_assimp MODULE)
 target_link_libraries(keypose_assimp PRIVATE keypose_assimp_backend)
-install(TARGETS keypose_assimp LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/keypose)
 add_dependencies(keypose_readers keypose_assimp)  # so that every program built here finds it
 file(RELATIVE_PATH plugin_dir_from_bindir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/keypose)
 set_source_files_properties(readers/assimp_loader.cpp PROPERTIES COMPILE_DEFINITIONS
