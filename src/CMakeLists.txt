@@ -71,6 +71,7 @@ keypose_add_library(readers SOURCES
   readers/scene_rig.cpp
   readers/scene_space_time.cpp
   readers/scene_structure.cpp
+  readers/short_decimals_x8.cpp
   readers/text_scanner.cpp
   PUBLIC keypose_core
   PRIVATE keypose_io fmt::fmt ${CMAKE_DL_LIBS}

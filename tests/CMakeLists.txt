@@ -46,12 +46,13 @@ keypose_add_test_program(reader_tests
   readers/scene_corpus_test.cpp
   readers/scene_math_test.cpp
   readers/scene_reader_test.cpp
+  readers/short_decimal_test.cpp
   readers/text_scanner_test.cpp
 )
 # Assimp directly too: the scene corpus test cross-checks against Assimp's own transforms.
 target_link_libraries(reader_tests PRIVATE keypose_readers assimp::assimp nlohmann_json::nlohmann_json)
 target_include_directories(reader_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz   # the fuzz drivers
-                                                ${PROJECT_SOURCE_DIR}/src/readers)  # scene_math.hpp
+                                                ${PROJECT_SOURCE_DIR}/src/readers)  # scene_math.hpp, short_decimal.hpp
 
 keypose_add_test_program(method_tests
   methods/body_axes_test.cpp

@@ -16,6 +16,7 @@
 #endif
 
 #include "../core/vector_clones.hpp"
+#include "short_decimal.hpp"
 
 namespace keypose {
 
@@ -71,76 +72,6 @@ long long decimal_magnitude(std::string_view text) {
   const long long lead =
       first < point ? static_cast<long long>(point - first) - 1 : -static_cast<long long>(first - point);
   return lead + exponent;
-}
-
-/// The low `n` bytes of a word, n = 0..8.
-constexpr std::uint64_t low_bytes[9] = {
-    0, 0xff, 0xffff, 0xffffff, 0xffffffff, 0xffffffffff, 0xffffffffffff, 0xffffffffffffff, ~std::uint64_t{0}};
-
-struct ShortDecimal {
-  const char* end;  ///< nullptr when the text is not such a number.
-  double mantissa;  ///< The digits as a whole number, with the sign.
-  double divisor;   ///< 10^f for f digits after the point: the value is mantissa / divisor.
-};
-
-/// The commonest numbers of motion data, "-17.3198", "0", "0.188093": an optional minus, 1 to
-/// 8 digits with at most one point among them (not first), perhaps "e-" and one to three
-/// digits, then a blank or a line break. Their value is mantissa / divisor, exactly as
-/// parse_plain_decimal gives it (m / 10^(f + e), m below 10^8, with the sign), from one
-/// conversion of all the digits at once; the caller divides. Reads up to 23 bytes from `p`
-/// (the buffer's padding allows it).
-[[gnu::always_inline]] inline ShortDecimal short_decimal(const char* p) {
-  const std::uint64_t negative = *p == '-';
-  p += negative;
-  std::uint64_t word = 0;
-  std::memcpy(&word, p, 8);
-  constexpr std::uint64_t zeros = 0x3030303030303030ull, tops = 0x8080808080808080ull, sixes = 0x4646464646464646ull;
-  const std::uint64_t flags = ((word + sixes) | (word - zeros)) & tops;
-  const int whole = flags == 0 ? 8 : __builtin_ctzll(flags) / 8;
-  // The whole part (1 to 7 digits), first digit lowest.
-  std::uint64_t digits = (word - zeros) & low_bytes[whole];
-  p += whole;
-  // A point or not, without a branch (which of the two comes next is hard to guess).
-  const bool point = *p == '.';
-  std::uint64_t next = 0;
-  std::memcpy(&next, p + 1, 8);
-  const std::uint64_t next_flags = ((next + sixes) | (next - zeros)) & tops;
-  const int after_point = next_flags == 0 ? 8 : __builtin_ctzll(next_flags) / 8;
-  const int fraction = point ? after_point : 0;
-  const int count = whole + fraction;
-  // The fraction's digits after the whole part's: one run of whole + fraction digits.
-  digits |= ((next - zeros) & low_bytes[fraction]) << (8 * (whole & 7));
-  p += static_cast<int>(point) + fraction;
-  // A negative exponent of up to three digits ("-2.43511e-015", as CMU's AMC files write the
-  // tiny values) adds to the divisor's power while it stays exact (10^22 at most), as
-  // parse_plain_decimal divides m / 10^(f - e) then.
-  int power = fraction;
-  if ((*p | 0x20) == 'e' && p[1] == '-') {
-    int e = 0, exponent_digits = 0;
-    for (const char* q = p + 2; static_cast<unsigned>(*q - '0') < 10 && exponent_digits < 4; ++q, ++exponent_digits)
-      e = e * 10 + (*q - '0');
-    if (exponent_digits == 0 || exponent_digits > 3 || fraction + e > 22) return {nullptr, 0, 0};
-    power = fraction + e;
-    p += 2 + exponent_digits;
-  }
-  const char c = *p;
-  if (whole == 0 || whole == 8 || count > 8 || !(c == ' ' || c == '\t' || c == '\n' || c == '\r'))
-    return {nullptr, 0, 0};
-  // Right-align (the first digit highest, as if led by zeros), then pairs, fours, eights.
-  std::uint64_t v = count == 8 ? digits : digits << (8 * (8 - count));
-  v = (v * 10) + (v >> 8);
-  v = (((v & 0x000000FF000000FFull) * (100 + (1000000ull << 32))) +
-       (((v >> 16) & 0x000000FF000000FFull) * (1 + (10000ull << 32)))) >>
-      32;
-  // (-m) / 10^f is -(m / 10^f) exactly: the sign can go on before the division.
-  // The sign bit set without a branch (which sign comes next is hard to guess).
-  const double m = static_cast<double>(static_cast<std::uint32_t>(v));
-  std::uint64_t bits = 0;
-  std::memcpy(&bits, &m, sizeof bits);
-  bits ^= negative << 63;
-  double mantissa = 0;
-  std::memcpy(&mantissa, &bits, sizeof mantissa);
-  return {p, mantissa, detail::exact_powers_of_ten[power]};
 }
 
 }  // namespace
@@ -450,13 +381,14 @@ const char* TextScanner::numbers_on_line(const char* p, std::span<double> out, c
   // each number is parsed on its own: none waits for the one before it to find its end.
   last = p;
   if (out.empty()) return p;
+  if (starts_.size() < out.size()) starts_.resize(out.size());
+  const char* const data_end = buffer_.data() + end_;
   const char* chunk = p;
   std::uint64_t blank = 0, line_break = 0;
   classify(chunk, blank, line_break);
   std::uint64_t space = blank | line_break;
   std::uint64_t starts = ~space & ((space << 1) | 1);  // p itself starts a number
   const char* first_break = line_break != 0 ? chunk + __builtin_ctzll(line_break) : nullptr;
-  const char* end = p;
   for (std::size_t k = 0; k < out.size(); ++k) {
     while (starts == 0) {
       const bool space_before = (space >> 63) != 0;
@@ -467,8 +399,25 @@ const char* TextScanner::numbers_on_line(const char* p, std::span<double> out, c
       if (first_break == nullptr && line_break != 0) first_break = chunk + __builtin_ctzll(line_break);
     }
     const char* const start = chunk + __builtin_ctzll(starts);
+    if (start >= data_end) return nullptr;  // the end of what is read: the line may go on
     starts &= starts - 1;
-    const ShortDecimal quick = short_decimal(start);
+    starts_[k] = start;
+  }
+  last = starts_[out.size() - 1];
+  // The line must not end before the last number (the numbers are then on several lines).
+  if (first_break != nullptr && first_break < last) return nullptr;
+  // Eight at a time where the processor can (all but the last, whose end is the line's).
+  unsigned taken = 0;
+  const bool by_eight = out.size() > 8 && readers_detail::have_short_decimals_x8();
+  const char* end = p;
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    if (by_eight && k % 8 == 0) {
+      taken =
+          k + 8 < out.size() ? readers_detail::short_decimals_x8(starts_.data() + k, out.data() + k, divisors + k) : 0;
+    }
+    if ((taken >> (k % 8)) & 1u) continue;
+    const char* const start = starts_[k];
+    const readers_detail::ShortDecimal quick = readers_detail::short_decimal(start);
     if (quick.end != nullptr) {
       end = quick.end;
       out[k] = quick.mantissa;
@@ -478,10 +427,7 @@ const char* TextScanner::numbers_on_line(const char* p, std::span<double> out, c
       if (end == nullptr) return nullptr;
       divisors[k] = 1.0;
     }
-    last = start;
   }
-  // The line must not end before the last number (the numbers are then on several lines).
-  if (first_break != nullptr && first_break < last) return nullptr;
   if (divisors_out != nullptr) return end;  // the caller divides
   if (out.size() < 8) {
     for (std::size_t k = 0; k < out.size(); ++k) out[k] = out[k] / divisors[k];  // an AMC bone's few

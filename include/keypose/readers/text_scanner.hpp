@@ -345,8 +345,9 @@ class TextScanner {
   /// Bytes after the sentinel that may be read (parse_plain_decimal_padded reads 8 at a time,
   /// numbers_on_line 64).
   static constexpr std::size_t padding = 64;
-  std::vector<char> buffer_;      ///< Data in [0, end_), a NUL sentinel at end_, then `padding` bytes.
-  std::vector<double> divisors_;  ///< numbers_on_line's divisors of the numbers of a line.
+  std::vector<char> buffer_;         ///< Data in [0, end_), a NUL sentinel at end_, then `padding` bytes.
+  std::vector<double> divisors_;     ///< numbers_on_line's divisors of the numbers of a line.
+  std::vector<const char*> starts_;  ///< numbers_on_line's starts of the numbers of a line.
   std::size_t pos_ = 0;
   std::size_t end_ = 0;
   std::uint64_t buffer_offset_ = 0;  ///< File offset of buffer_[0].
