@@ -48,9 +48,12 @@ class AmcSource final : public FrameSource {
 
   std::vector<Bone> bones_;
   std::unordered_map<std::string, int> by_name_;
-  std::vector<double> channel_scale_;  ///< Translations from file units to inches.
-  std::vector<double> divisors_;       ///< fast_frame's divisors of the frame's values, channel by channel.
-  std::vector<int> previous_order_;    ///< Bone order of the last frame: a cheap first guess.
+  std::vector<double> channel_scale_;      ///< Translations from file units to inches.
+  std::vector<double> divisors_;           ///< fast_frame's divisors of the frame's values, channel by channel.
+  std::vector<int> previous_order_;        ///< Bone order of the last frame: a cheap first guess.
+  std::vector<int> frame_channels_;        ///< The channel of each number of a frame in that order.
+  std::vector<const char*> frame_starts_;  ///< fast_frame's numbers, where they start.
+  std::vector<double> frame_numbers_, frame_divisors_;  ///< And their values, undivided.
   std::vector<int> current_order_;
   std::vector<char> seen_;
   std::optional<long long> pending_number_;
@@ -226,6 +229,11 @@ Result<bool> AmcSource::read_frame(std::span<double> values) {
     }
   }
   previous_order_.swap(current_order_);
+  frame_channels_.clear();
+  for (const int b : previous_order_) {
+    const Bone& bone = bones_[static_cast<std::size_t>(b)];
+    for (int c = 0; c < bone.count; ++c) frame_channels_.push_back(bone.first_channel + c);
+  }
   previous_order_complete_ = true;
   for (std::size_t b = 0; b < bones_.size(); ++b) {
     if (!seen_[b] && bones_[b].count > 0) previous_order_complete_ = false;
@@ -244,17 +252,29 @@ bool AmcSource::fast_frame(std::span<double> values) {
   }
   TextScanner& s = *scanner_;
   const TextScanner::Mark start = s.mark();
-  std::fill(values.begin(), values.end(), 0.0);
-  std::fill(divisors_.begin(), divisors_.end(), 1.0);
+  // The lines first (each bone's name and its count of tokens), then every number of the frame
+  // at once, in the order of the lines: frame_channels_ says whose each is.
+  frame_starts_.clear();
   for (const int b : previous_order_) {
     const Bone& bone = bones_[static_cast<std::size_t>(b)];
-    const auto first = static_cast<std::size_t>(bone.first_channel);
-    const auto count = static_cast<std::size_t>(bone.count);
-    if (!s.word_and_numbers_on_next_line(bone.name, values.subspan(first, count),
-                                         std::span<double>(divisors_).subspan(first, count))) {
+    if (!s.word_and_number_starts_on_next_line(bone.name, static_cast<std::size_t>(bone.count), frame_starts_)) {
       s.restore(start);
       return false;
     }
+  }
+  const std::span<const int> channels(frame_channels_.data(), frame_starts_.size());
+  frame_numbers_.resize(frame_starts_.size());
+  frame_divisors_.resize(frame_starts_.size());
+  if (!s.numbers_at(frame_starts_, frame_numbers_, frame_divisors_)) {
+    s.restore(start);
+    return false;
+  }
+  std::fill(values.begin(), values.end(), 0.0);
+  std::fill(divisors_.begin(), divisors_.end(), 1.0);
+  for (std::size_t k = 0; k < channels.size(); ++k) {
+    const auto c = static_cast<std::size_t>(channels[k]);
+    values[c] = frame_numbers_[k];
+    divisors_[c] = frame_divisors_[k];
   }
   // The frame's divisions and unit scales at once (a channel no line gave stays 0 / 1 * scale = 0).
   divide_each(values, divisors_);

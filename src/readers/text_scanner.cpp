@@ -373,10 +373,9 @@ KEYPOSE_VECTOR_CLONES void divide_each(std::span<double> values, std::span<const
   for (std::size_t k = 0; k < values.size(); ++k) v[k] = v[k] / d[k];
 }
 
-const char* TextScanner::numbers_on_line(const char* p, std::span<double> out, const char*& last,
-                                         double* const divisors_out) {
-  if (divisors_out == nullptr && divisors_.size() < out.size()) divisors_.resize(out.size());
-  double* const divisors = divisors_out != nullptr ? divisors_out : divisors_.data();
+const char* TextScanner::numbers_on_line(const char* p, std::span<double> out, const char*& last) {
+  if (divisors_.size() < out.size()) divisors_.resize(out.size());
+  double* const divisors = divisors_.data();
   // The numbers' starts come from bit masks of the white space, 64 bytes at a time, so that
   // each number is parsed on its own: none waits for the one before it to find its end.
   last = p;
@@ -428,12 +427,7 @@ const char* TextScanner::numbers_on_line(const char* p, std::span<double> out, c
       divisors[k] = 1.0;
     }
   }
-  if (divisors_out != nullptr) return end;  // the caller divides
-  if (out.size() < 8) {
-    for (std::size_t k = 0; k < out.size(); ++k) out[k] = out[k] / divisors[k];  // an AMC bone's few
-  } else {
-    divide_each(out, std::span<const double>(divisors, out.size()));
-  }
+  divide_each(out, std::span<const double>(divisors, out.size()));
   return end;
 }
 
@@ -450,33 +444,70 @@ bool TextScanner::numbers_on_next_line(std::span<double> out) {
   return true;
 }
 
-bool TextScanner::word_and_numbers_on_next_line(std::string_view word, std::span<double> out) {
-  return word_and_numbers_on_next_line(word, out, {});
-}
-
-bool TextScanner::word_and_numbers_on_next_line(std::string_view word, std::span<double> out,
-                                                std::span<double> divisors) {
+bool TextScanner::word_and_number_starts_on_next_line(std::string_view word, std::size_t count,
+                                                      std::vector<const char*>& starts) {
   const char* line_begin = nullptr;
   int breaks = 0;
   const char* p = past_line_breaks(line_begin, breaks);
-  if (p == nullptr || static_cast<std::size_t>(p - buffer_.data()) + word.size() > end_ ||
-      std::memcmp(p, word.data(), word.size()) != 0) {
-    return false;
-  }
+  const char* const data_end = buffer_.data() + end_;
+  if (p == nullptr || p + word.size() > data_end || std::memcmp(p, word.data(), word.size()) != 0) return false;
   p += word.size();
-  if (!out.empty()) {
+  const char* last = p;
+  if (count > 0) {
     if (!(*p == ' ' || *p == '\t')) return false;
     do ++p;
     while (*p == ' ' || *p == '\t');
+    // The tokens' starts from bit masks of the white space, 64 bytes at a time.
+    const char* chunk = p;
+    std::uint64_t blank = 0, line_break = 0;
+    classify(chunk, blank, line_break);
+    std::uint64_t space = blank | line_break;
+    std::uint64_t token_starts = ~space & ((space << 1) | 1);  // p itself starts one
+    const char* first_break = line_break != 0 ? chunk + __builtin_ctzll(line_break) : nullptr;
+    for (std::size_t k = 0; k < count; ++k) {
+      while (token_starts == 0) {
+        const bool space_before = (space >> 63) != 0;
+        chunk += 64;
+        classify(chunk, blank, line_break);
+        space = blank | line_break;
+        token_starts = ~space & ((space << 1) | static_cast<std::uint64_t>(space_before));
+        if (first_break == nullptr && line_break != 0) first_break = chunk + __builtin_ctzll(line_break);
+      }
+      last = chunk + __builtin_ctzll(token_starts);
+      if (last >= data_end || (first_break != nullptr && first_break < last)) return false;
+      token_starts &= token_starts - 1;
+      starts.push_back(last);
+    }
+    // Past the last token (its parse checks what it holds).
+    p = last;
+    while (!(*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r' || *p == '\0')) ++p;
   }
-  const char* last = nullptr;
-  const char* const numbers_end = numbers_on_line(p, out, last, divisors.empty() ? nullptr : divisors.data());
-  if (numbers_end == nullptr) return false;
-  const char* end = numbers_end;
-  while (*end == ' ' || *end == '\t') ++end;
-  if (!(*end == '\n' || *end == '\r')) return false;
-  commit_line(end, line_begin, breaks, last);
-  last_number_token_ = std::string_view(last, static_cast<std::size_t>(numbers_end - last));
+  while (*p == ' ' || *p == '\t') ++p;
+  if (!(*p == '\n' || *p == '\r')) return false;
+  commit_line(p, line_begin, breaks, last);
+  return true;
+}
+
+bool TextScanner::numbers_at(std::span<const char* const> starts, std::span<double> out,
+                             std::span<double> divisors) const {
+  const bool by_eight = readers_detail::have_short_decimals_x8();
+  unsigned taken = 0;
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    if (by_eight && k % 8 == 0) {
+      taken = k + 8 <= starts.size()
+                  ? readers_detail::short_decimals_x8(starts.data() + k, out.data() + k, divisors.data() + k)
+                  : 0;
+    }
+    if ((taken >> (k % 8)) & 1u) continue;
+    const readers_detail::ShortDecimal quick = readers_detail::short_decimal(starts[k]);
+    if (quick.end != nullptr) {
+      out[k] = quick.mantissa;
+      divisors[k] = quick.divisor;
+    } else {
+      if (other_number(starts[k], out[k]) == nullptr) return false;
+      divisors[k] = 1.0;
+    }
+  }
   return true;
 }
 

@@ -223,7 +223,7 @@ class TextScanner {
   bool numbers_on_next_line(std::span<double> out);
 
   /// Where the scanner is, to go back to when a reader's fast path gives up half way. Only the
-  /// fast paths (numbers_on_next_line, word_and_numbers_on_next_line,
+  /// fast paths (numbers_on_next_line, word_and_number_starts_on_next_line,
   /// whole_number_on_next_line) may run between mark() and restore(): they never refill.
   struct Mark {
     std::size_t pos = 0;
@@ -237,13 +237,18 @@ class TextScanner {
     line_start_ = m.line_start;
   }
   /// Fast path: line breaks (at least one) and blanks, then exactly `word`, blanks, then
-  /// `out.size()` numbers as numbers_on_next_line takes them, then nothing but blanks up to the
-  /// line break. Returns false, having changed nothing, for anything else.
-  bool word_and_numbers_on_next_line(std::string_view word, std::span<double> out);
-  /// The same, the divisions left to the caller: each value is out[k] / divisors[k] (a
-  /// correctly rounded division, as the other form makes it), so that a reader can divide a
-  /// whole frame's values at once. Precondition: divisors.size() == out.size().
-  bool word_and_numbers_on_next_line(std::string_view word, std::span<double> out, std::span<double> divisors);
+  /// `count` tokens separated by blanks, then nothing but blanks up to the line break, all
+  /// inside the buffer: their starts are appended to `starts` (valid until a refill), for
+  /// numbers_at() to parse, a whole frame of lines at once. Returns false, having changed
+  /// nothing but perhaps `starts`, for anything else.
+  bool word_and_number_starts_on_next_line(std::string_view word, std::size_t count, std::vector<const char*>& starts);
+  /// The numbers at `starts` (from word_and_number_starts_on_next_line) as numbers_on_next_line
+  /// takes them, the divisions left to the caller: each value is out[k] / divisors[k] (a
+  /// correctly rounded division, as numbers_on_next_line makes it), so that a reader can divide
+  /// a whole frame's values at once. False when one is not such a number followed by white
+  /// space. Precondition: out and divisors have starts.size() values.
+  [[nodiscard]] bool numbers_at(std::span<const char* const> starts, std::span<double> out,
+                                std::span<double> divisors) const;
   /// Fast path: line breaks (at least one) and blanks, then a whole number of digits only
   /// (at most 18) followed by white space. Returns false, having changed nothing, otherwise.
   /// token_line() and token_column() say where it is.
@@ -312,9 +317,8 @@ class TextScanner {
   }
   NumberProblem next_number_slow(double& value, int& line_breaks);
   /// numbers_on_next_line's parse of `out.size()` numbers from `p` on one line (blanks
-  /// between them); the end, or nullptr. `last` is where the last number starts. With
-  /// `divisors` (out.size() of them), the values are left undivided: out[k] / divisors[k].
-  const char* numbers_on_line(const char* p, std::span<double> out, const char*& last, double* divisors = nullptr);
+  /// between them); the end, or nullptr. `last` is where the last number starts.
+  const char* numbers_on_line(const char* p, std::span<double> out, const char*& last);
   /// Line breaks (at least one, "\n" or "\r\n") and blanks from pos_: the first byte after
   /// them, or nullptr when there is no line break; `line_begin` and `breaks` say where the
   /// last line starts and how many there were.
