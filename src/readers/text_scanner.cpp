@@ -478,9 +478,15 @@ bool TextScanner::word_and_number_starts_on_next_line(std::string_view word, std
       token_starts &= token_starts - 1;
       starts.push_back(last);
     }
-    // Past the last token (its parse checks what it holds).
-    p = last;
-    while (!(*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r' || *p == '\0')) ++p;
+    // Past the last token (its parse checks what it holds): the white space after it.
+    const auto offset = static_cast<unsigned>(last - chunk);
+    const std::uint64_t after = offset < 63 ? space >> (offset + 1) : 0;
+    if (after != 0) {
+      p = last + 1 + __builtin_ctzll(after);
+    } else {
+      p = last;
+      while (!(*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r' || *p == '\0')) ++p;
+    }
   }
   while (*p == ' ' || *p == '\t') ++p;
   if (!(*p == '\n' || *p == '\r')) return false;
