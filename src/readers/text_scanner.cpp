@@ -365,6 +365,49 @@ namespace {
 #endif
 }
 
+/// The starts of blank-separated tokens from `p` (itself one), from bit masks of the white
+/// space 64 bytes at a time, so that each token can be parsed on its own: none waits for the
+/// one before it to find its end. Reads 64 bytes at a time (the buffer's padding allows it).
+class TokenStarts {
+ public:
+  explicit TokenStarts(const char* p) : chunk_(p) {
+    std::uint64_t blank = 0, line_break = 0;
+    classify(chunk_, blank, line_break);
+    space_ = blank | line_break;
+    starts_ = ~space_ & ((space_ << 1) | 1);
+    if (line_break != 0) first_break_ = chunk_ + __builtin_ctzll(line_break);
+  }
+  /// The next token's start.
+  [[gnu::always_inline]] const char* next() {
+    while (starts_ == 0) {
+      const bool space_before = (space_ >> 63) != 0;
+      chunk_ += 64;
+      std::uint64_t blank = 0, line_break = 0;
+      classify(chunk_, blank, line_break);
+      space_ = blank | line_break;
+      starts_ = ~space_ & ((space_ << 1) | static_cast<std::uint64_t>(space_before));
+      if (first_break_ == nullptr && line_break != 0) first_break_ = chunk_ + __builtin_ctzll(line_break);
+    }
+    const char* const start = chunk_ + __builtin_ctzll(starts_);
+    starts_ &= starts_ - 1;
+    return start;
+  }
+  /// The first line break among the bytes looked at so far, or nullptr.
+  [[nodiscard]] const char* first_break() const { return first_break_; }
+  /// The white space after the token starting at `start` (the last from next()), or nullptr
+  /// when it is not among the bytes looked at.
+  [[nodiscard]] const char* end_of(const char* start) const {
+    const auto offset = static_cast<unsigned>(start - chunk_);
+    const std::uint64_t after = offset < 63 ? space_ >> (offset + 1) : 0;
+    return after != 0 ? start + 1 + __builtin_ctzll(after) : nullptr;
+  }
+
+ private:
+  const char* chunk_;
+  std::uint64_t space_ = 0, starts_ = 0;
+  const char* first_break_ = nullptr;
+};
+
 }  // namespace
 
 KEYPOSE_VECTOR_CLONES void divide_each(std::span<double> values, std::span<const double> divisors) {
@@ -376,32 +419,18 @@ KEYPOSE_VECTOR_CLONES void divide_each(std::span<double> values, std::span<const
 const char* TextScanner::numbers_on_line(const char* p, std::span<double> out, const char*& last) {
   if (divisors_.size() < out.size()) divisors_.resize(out.size());
   double* const divisors = divisors_.data();
-  // The numbers' starts come from bit masks of the white space, 64 bytes at a time, so that
-  // each number is parsed on its own: none waits for the one before it to find its end.
+  // The numbers' starts first (TokenStarts), then the numbers.
   last = p;
   if (out.empty()) return p;
   if (starts_.size() < out.size()) starts_.resize(out.size());
   const char* const data_end = buffer_.data() + end_;
-  const char* chunk = p;
-  std::uint64_t blank = 0, line_break = 0;
-  classify(chunk, blank, line_break);
-  std::uint64_t space = blank | line_break;
-  std::uint64_t starts = ~space & ((space << 1) | 1);  // p itself starts a number
-  const char* first_break = line_break != 0 ? chunk + __builtin_ctzll(line_break) : nullptr;
+  TokenStarts tokens(p);
   for (std::size_t k = 0; k < out.size(); ++k) {
-    while (starts == 0) {
-      const bool space_before = (space >> 63) != 0;
-      chunk += 64;
-      classify(chunk, blank, line_break);
-      space = blank | line_break;
-      starts = ~space & ((space << 1) | static_cast<std::uint64_t>(space_before));
-      if (first_break == nullptr && line_break != 0) first_break = chunk + __builtin_ctzll(line_break);
-    }
-    const char* const start = chunk + __builtin_ctzll(starts);
+    const char* const start = tokens.next();
     if (start >= data_end) return nullptr;  // the end of what is read: the line may go on
-    starts &= starts - 1;
     starts_[k] = start;
   }
+  const char* const first_break = tokens.first_break();
   last = starts_[out.size() - 1];
   // The line must not end before the last number (the numbers are then on several lines).
   if (first_break != nullptr && first_break < last) return nullptr;
@@ -457,33 +486,15 @@ bool TextScanner::word_and_number_starts_on_next_line(std::string_view word, std
     if (!(*p == ' ' || *p == '\t')) return false;
     do ++p;
     while (*p == ' ' || *p == '\t');
-    // The tokens' starts from bit masks of the white space, 64 bytes at a time.
-    const char* chunk = p;
-    std::uint64_t blank = 0, line_break = 0;
-    classify(chunk, blank, line_break);
-    std::uint64_t space = blank | line_break;
-    std::uint64_t token_starts = ~space & ((space << 1) | 1);  // p itself starts one
-    const char* first_break = line_break != 0 ? chunk + __builtin_ctzll(line_break) : nullptr;
+    TokenStarts tokens(p);
     for (std::size_t k = 0; k < count; ++k) {
-      while (token_starts == 0) {
-        const bool space_before = (space >> 63) != 0;
-        chunk += 64;
-        classify(chunk, blank, line_break);
-        space = blank | line_break;
-        token_starts = ~space & ((space << 1) | static_cast<std::uint64_t>(space_before));
-        if (first_break == nullptr && line_break != 0) first_break = chunk + __builtin_ctzll(line_break);
-      }
-      last = chunk + __builtin_ctzll(token_starts);
-      if (last >= data_end || (first_break != nullptr && first_break < last)) return false;
-      token_starts &= token_starts - 1;
+      last = tokens.next();
+      if (last >= data_end || (tokens.first_break() != nullptr && tokens.first_break() < last)) return false;
       starts.push_back(last);
     }
     // Past the last token (its parse checks what it holds): the white space after it.
-    const auto offset = static_cast<unsigned>(last - chunk);
-    const std::uint64_t after = offset < 63 ? space >> (offset + 1) : 0;
-    if (after != 0) {
-      p = last + 1 + __builtin_ctzll(after);
-    } else {
+    p = tokens.end_of(last);
+    if (p == nullptr) {
       p = last;
       while (!(*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r' || *p == '\0')) ++p;
     }
