@@ -434,28 +434,14 @@ const char* TextScanner::numbers_on_line(const char* p, std::span<double> out, c
   last = starts_[out.size() - 1];
   // The line must not end before the last number (the numbers are then on several lines).
   if (first_break != nullptr && first_break < last) return nullptr;
-  // Eight at a time where the processor can (all but the last, whose end is the line's).
-  unsigned taken = 0;
-  const bool by_eight = out.size() > 8 && readers_detail::have_short_decimals_x8();
-  const char* end = p;
-  for (std::size_t k = 0; k < out.size(); ++k) {
-    if (by_eight && k % 8 == 0) {
-      taken =
-          k + 8 < out.size() ? readers_detail::short_decimals_x8(starts_.data() + k, out.data() + k, divisors + k) : 0;
-    }
-    if ((taken >> (k % 8)) & 1u) continue;
-    const char* const start = starts_[k];
-    const readers_detail::ShortDecimal quick = readers_detail::short_decimal(start);
-    if (quick.end != nullptr) {
-      end = quick.end;
-      out[k] = quick.mantissa;
-      divisors[k] = quick.divisor;
-    } else {
-      end = other_number(start, out[k]);
-      if (end == nullptr) return nullptr;
-      divisors[k] = 1.0;
-    }
+  // All but the last (eight at a time where the processor can), then the last, whose end is the line's.
+  const std::size_t n = out.size();
+  if (!numbers_at(std::span<const char* const>(starts_).first(n - 1), out.first(n - 1),
+                  std::span<double>(divisors, n - 1))) {
+    return nullptr;
   }
+  const char* const end = number_at(last, out[n - 1], divisors[n - 1]);
+  if (end == nullptr) return nullptr;
   divide_each(out, std::span<const double>(divisors, out.size()));
   return end;
 }
@@ -505,6 +491,17 @@ bool TextScanner::word_and_number_starts_on_next_line(std::string_view word, std
   return true;
 }
 
+const char* TextScanner::number_at(const char* start, double& value, double& divisor) {
+  const readers_detail::ShortDecimal quick = readers_detail::short_decimal(start);
+  if (quick.end != nullptr) {
+    value = quick.mantissa;
+    divisor = quick.divisor;
+    return quick.end;
+  }
+  divisor = 1.0;
+  return other_number(start, value);
+}
+
 bool TextScanner::numbers_at(std::span<const char* const> starts, std::span<double> out,
                              std::span<double> divisors) const {
   const bool by_eight = readers_detail::have_short_decimals_x8();
@@ -516,14 +513,7 @@ bool TextScanner::numbers_at(std::span<const char* const> starts, std::span<doub
                   : 0;
     }
     if ((taken >> (k % 8)) & 1u) continue;
-    const readers_detail::ShortDecimal quick = readers_detail::short_decimal(starts[k]);
-    if (quick.end != nullptr) {
-      out[k] = quick.mantissa;
-      divisors[k] = quick.divisor;
-    } else {
-      if (other_number(starts[k], out[k]) == nullptr) return false;
-      divisors[k] = 1.0;
-    }
+    if (number_at(starts[k], out[k], divisors[k]) == nullptr) return false;
   }
   return true;
 }

@@ -319,6 +319,9 @@ class TextScanner {
   /// numbers_on_next_line's parse of `out.size()` numbers from `p` on one line (blanks
   /// between them); the end, or nullptr. `last` is where the last number starts.
   const char* numbers_on_line(const char* p, std::span<double> out, const char*& last);
+  /// The number at `start` as out / divisor (numbers_at's parse of one): the white space after
+  /// it, or nullptr when it is not a number followed by white space inside the buffer.
+  static const char* number_at(const char* start, double& value, double& divisor);
   /// Line breaks (at least one, "\n" or "\r\n") and blanks from pos_: the first byte after
   /// them, or nullptr when there is no line break; `line_begin` and `breaks` say where the
   /// last line starts and how many there were.
