@@ -71,7 +71,7 @@ keypose_add_library(readers SOURCES
   readers/scene_rig.cpp
   readers/scene_space_time.cpp
   readers/scene_structure.cpp
-  readers/short_decimals_x8.cpp
+  readers/short_decimals.cpp
   readers/text_scanner.cpp
   PUBLIC keypose_core
   PRIVATE keypose_io fmt::fmt ${CMAKE_DL_LIBS}
@@ -80,6 +80,8 @@ keypose_add_library(readers SOURCES
 target_include_directories(keypose_readers PRIVATE $<TARGET_PROPERTY:assimp::assimp,INTERFACE_INCLUDE_DIRECTORIES>)
 
 add_library(keypose_assimp_backend OBJECT readers/assimp_backend.cpp)
+# Position-independent in every build: its objects go into the plugin, a shared module.
+set_target_properties(keypose_assimp_backend PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(keypose_assimp_backend PUBLIC assimp::assimp PRIVATE keypose_warnings)
 add_library(keypose_assimp MODULE)
 target_link_libraries(keypose_assimp PRIVATE keypose_assimp_backend)

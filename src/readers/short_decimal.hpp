@@ -1,7 +1,7 @@
 // Internal to the readers: the parse of the commonest numbers of motion data ("-17.3198",
-// "0", "0.188093", "2.82021e-09"), one at a time (short_decimal) and, with AVX-512, eight at a
-// time (short_decimals_x8, which gives short_decimal's numbers bit for bit). TextScanner's
-// numbers_on_line uses them; tests/readers/short_decimal_test.cpp compares the two.
+// "0", "0.188093", "2.82021e-09"), one at a time (short_decimal) and, with AVX-512 or AVX2,
+// eight or four at a time (short_decimals.cpp, which gives short_decimal's numbers bit for bit).
+// TextScanner's numbers_at uses them; tests/readers/short_decimal_test.cpp compares them.
 #pragma once
 
 #include <cstdint>
@@ -83,11 +83,23 @@ struct ShortDecimal {
 
 /// Whether short_decimals_x8 parses (the processor has AVX-512 F, BW, DQ and CD).
 [[nodiscard]] bool have_short_decimals_x8();
+/// Whether short_decimals_x4 parses (the processor has AVX2).
+[[nodiscard]] bool have_short_decimals_x4();
 
 /// short_decimal of the numbers at `starts[0..8)` at once, for those it takes without an
 /// exponent: bit k of the result is set when it took starts[k], with mantissas[k] and
 /// divisors[k] as short_decimal gives them (the others are left to short_decimal). Reads 16
 /// bytes from each start. Precondition: have_short_decimals_x8().
 [[nodiscard]] unsigned short_decimals_x8(const char* const* starts, double* mantissas, double* divisors);
+/// The same for `starts[0..4)`. Precondition: have_short_decimals_x4().
+[[nodiscard]] unsigned short_decimals_x4(const char* const* starts, double* mantissas, double* divisors);
+
+/// What this processor parses at once: short_decimals_x8 (width 8), else short_decimals_x4
+/// (width 4), else nothing (width 0: short_decimal one by one).
+struct ShortDecimalsAtOnce {
+  unsigned width = 0;
+  unsigned (*parse)(const char* const* starts, double* mantissas, double* divisors) = nullptr;
+};
+[[nodiscard]] const ShortDecimalsAtOnce& short_decimals_at_once();
 
 }  // namespace keypose::readers_detail

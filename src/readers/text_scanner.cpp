@@ -434,7 +434,7 @@ const char* TextScanner::numbers_on_line(const char* p, std::span<double> out, c
   last = starts_[out.size() - 1];
   // The line must not end before the last number (the numbers are then on several lines).
   if (first_break != nullptr && first_break < last) return nullptr;
-  // All but the last (eight at a time where the processor can), then the last, whose end is the line's.
+  // All but the last (several at a time where the processor can), then the last, whose end is the line's.
   const std::size_t n = out.size();
   if (!numbers_at(std::span<const char* const>(starts_).first(n - 1), out.first(n - 1),
                   std::span<double>(divisors, n - 1))) {
@@ -504,15 +504,15 @@ const char* TextScanner::number_at(const char* start, double& value, double& div
 
 bool TextScanner::numbers_at(std::span<const char* const> starts, std::span<double> out,
                              std::span<double> divisors) const {
-  const bool by_eight = readers_detail::have_short_decimals_x8();
+  // Eight or four at a time where the processor can (short_decimals.cpp), the rest one by one.
+  const readers_detail::ShortDecimalsAtOnce& at_once = readers_detail::short_decimals_at_once();
+  const std::size_t width = at_once.width;
   unsigned taken = 0;
   for (std::size_t k = 0; k < starts.size(); ++k) {
-    if (by_eight && k % 8 == 0) {
-      taken = k + 8 <= starts.size()
-                  ? readers_detail::short_decimals_x8(starts.data() + k, out.data() + k, divisors.data() + k)
-                  : 0;
+    if (width > 0 && k % width == 0) {
+      taken = k + width <= starts.size() ? at_once.parse(starts.data() + k, out.data() + k, divisors.data() + k) : 0;
     }
-    if ((taken >> (k % 8)) & 1u) continue;
+    if ((taken >> (width > 0 ? k % width : 0)) & 1u) continue;
     if (number_at(starts[k], out[k], divisors[k]) == nullptr) return false;
   }
   return true;

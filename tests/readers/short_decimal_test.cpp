@@ -1,4 +1,4 @@
-// The eight-at-a-time parse of short decimals (AVX-512) against the one-at-a-time one, on
+// The eight- and four-at-a-time parses of short decimals (AVX-512, AVX2) against the one-at-a-time one, on
 // generated numbers of every shape near the fast path's limits: what it takes it must take
 // with the same bits, and it must take everything short_decimal takes without an exponent.
 #include "short_decimal.hpp"
@@ -42,26 +42,27 @@ const char* random_end(std::mt19937& random) {
   return ends[std::uniform_int_distribution<int>(0, 9)(random)];
 }
 
-TEST(ShortDecimals, EightAtATimeAreOneAtATimeBitForBit) {
-  if (!have_short_decimals_x8()) GTEST_SKIP() << "no AVX-512 F/BW/DQ/CD here";
+/// short_decimals_x8 or _x4 against short_decimal, `width` numbers to a call.
+void check_against_one_at_a_time(unsigned width, unsigned (*parse)(const char* const*, double*, double*)) {
   std::mt19937 random(11);
   std::size_t taken_total = 0, without_exponent = 0;
   for (int round = 0; round < 20000; ++round) {
     std::string text;
     std::vector<std::size_t> at;
-    for (int k = 0; k < 8; ++k) {
+    for (unsigned k = 0; k < width; ++k) {
       at.push_back(text.size());
       text += random_token(random);
       text += random_end(random);
-      if (k == 7 && round % 3 == 0) text.resize(text.size() - 1);  // some end right at the data's end
+      if (k + 1 == width && round % 3 == 0) text.resize(text.size() - 1);  // some end right at the data's end
     }
     std::vector<char> buffer(text.begin(), text.end());
     buffer.resize(buffer.size() + 80, '\0');  // the scanner's sentinel and padding
     const char* starts[8];
-    for (int k = 0; k < 8; ++k) starts[k] = buffer.data() + at[k];
+    for (unsigned k = 0; k < width; ++k) starts[k] = buffer.data() + at[k];
     double mantissas[8], divisors[8];
-    const unsigned taken = short_decimals_x8(starts, mantissas, divisors);
-    for (int k = 0; k < 8; ++k) {
+    const unsigned taken = parse(starts, mantissas, divisors);
+    EXPECT_EQ(taken >> width, 0u);
+    for (unsigned k = 0; k < width; ++k) {
       const ShortDecimal one = short_decimal(starts[k]);
       const std::string token(starts[k], std::strcspn(starts[k], " \t\r\n"));
       if ((taken >> k) & 1u) {
@@ -76,7 +77,17 @@ TEST(ShortDecimals, EightAtATimeAreOneAtATimeBitForBit) {
     }
   }
   EXPECT_EQ(taken_total, without_exponent);
-  EXPECT_GT(taken_total, 50000u);  // the generator reaches the fast path often
+  EXPECT_GT(taken_total, 6000u * width);  // the generator reaches the fast path often
+}
+
+TEST(ShortDecimals, EightAtATimeAreOneAtATimeBitForBit) {
+  if (!have_short_decimals_x8()) GTEST_SKIP() << "no AVX-512 F/BW/DQ/CD here";
+  check_against_one_at_a_time(8, short_decimals_x8);
+}
+
+TEST(ShortDecimals, FourAtATimeAreOneAtATimeBitForBit) {
+  if (!have_short_decimals_x4()) GTEST_SKIP() << "no AVX2 here";
+  check_against_one_at_a_time(4, short_decimals_x4);
 }
 
 }  // namespace
