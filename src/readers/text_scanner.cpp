@@ -365,21 +365,24 @@ namespace {
 #endif
 }
 
-/// The starts of blank-separated tokens from `p` (itself one), from bit masks of the white
-/// space 64 bytes at a time, so that each token can be parsed on its own: none waits for the
-/// one before it to find its end. Reads 64 bytes at a time (the buffer's padding allows it).
+/// The starts of blank-separated tokens from `p` (itself one) up to `data_end` (the buffer's
+/// sentinel), from bit masks of the white space 64 bytes at a time, so that each token can be
+/// parsed on its own: none waits for the one before it to find its end. Reads 64 bytes at a
+/// time from before data_end (the buffer's padding allows it), never beyond.
 class TokenStarts {
  public:
-  explicit TokenStarts(const char* p) : chunk_(p) {
+  TokenStarts(const char* p, const char* data_end) : chunk_(p), data_end_(data_end) {
     std::uint64_t blank = 0, line_break = 0;
     classify(chunk_, blank, line_break);
     space_ = blank | line_break;
     starts_ = ~space_ & ((space_ << 1) | 1);
     if (line_break != 0) first_break_ = chunk_ + __builtin_ctzll(line_break);
   }
-  /// The next token's start.
+  /// The next token's start, or nullptr at the end of the data (the line may go on in the
+  /// next chunk of the file).
   [[gnu::always_inline]] const char* next() {
     while (starts_ == 0) {
+      if (chunk_ + 64 > data_end_) return nullptr;  // the next 64 bytes hold no data
       const bool space_before = (space_ >> 63) != 0;
       chunk_ += 64;
       std::uint64_t blank = 0, line_break = 0;
@@ -390,7 +393,7 @@ class TokenStarts {
     }
     const char* const start = chunk_ + __builtin_ctzll(starts_);
     starts_ &= starts_ - 1;
-    return start;
+    return start < data_end_ ? start : nullptr;
   }
   /// The first line break among the bytes looked at so far, or nullptr.
   [[nodiscard]] const char* first_break() const { return first_break_; }
@@ -404,6 +407,7 @@ class TokenStarts {
 
  private:
   const char* chunk_;
+  const char* data_end_;
   std::uint64_t space_ = 0, starts_ = 0;
   const char* first_break_ = nullptr;
 };
@@ -423,11 +427,10 @@ const char* TextScanner::numbers_on_line(const char* p, std::span<double> out, c
   last = p;
   if (out.empty()) return p;
   if (starts_.size() < out.size()) starts_.resize(out.size());
-  const char* const data_end = buffer_.data() + end_;
-  TokenStarts tokens(p);
+  TokenStarts tokens(p, buffer_.data() + end_);
   for (std::size_t k = 0; k < out.size(); ++k) {
     const char* const start = tokens.next();
-    if (start >= data_end) return nullptr;  // the end of what is read: the line may go on
+    if (start == nullptr) return nullptr;  // the end of what is read: the line may go on
     starts_[k] = start;
   }
   const char* const first_break = tokens.first_break();
@@ -472,10 +475,10 @@ bool TextScanner::word_and_number_starts_on_next_line(std::string_view word, std
     if (!(*p == ' ' || *p == '\t')) return false;
     do ++p;
     while (*p == ' ' || *p == '\t');
-    TokenStarts tokens(p);
+    TokenStarts tokens(p, data_end);
     for (std::size_t k = 0; k < count; ++k) {
       last = tokens.next();
-      if (last >= data_end || (tokens.first_break() != nullptr && tokens.first_break() < last)) return false;
+      if (last == nullptr || (tokens.first_break() != nullptr && tokens.first_break() < last)) return false;
       starts.push_back(last);
     }
     // Past the last token (its parse checks what it holds): the white space after it.
