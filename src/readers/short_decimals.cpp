@@ -2,17 +2,17 @@
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #include <immintrin.h>
-#define KEYPOSE_SHORT_DECIMALS_X8 1
+#define KEYPOSE_SHORT_DECIMALS_SIMD 1
 #endif
 #if defined(__GNUC__) && !defined(__clang__)
-// GCC 12 warns inside its own AVX-512 headers (the undefined source of masked shifts and
-// gathers: GCC bug 105593).
+// GCC 12 warns inside its own AVX-512 headers (the undefined source operand of masked
+// intrinsics: GCC bug 105593).
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #endif
 
 namespace keypose::readers_detail {
 
-#ifdef KEYPOSE_SHORT_DECIMALS_X8
+#ifdef KEYPOSE_SHORT_DECIMALS_SIMD
 
 bool have_short_decimals_x8() {
   static const bool have = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
@@ -123,7 +123,7 @@ bool have_short_decimals_x4() {
 
 namespace {
 
-#define KEYPOSE_AVX2 __attribute__((target("avx2,bmi")))
+#define KEYPOSE_AVX2 __attribute__((target("avx2")))
 
 /// Per lane of `nondigits` (0xff per byte that is not a digit): 8 x the bytes before the first
 /// such, 64 when none. The flags are spread up the lane (every byte from the first set one on
