@@ -27,10 +27,6 @@ double root_mean_square(std::span<const double> values, std::size_t count) {
 
 namespace {
 
-/// Eight doubles, operated on lane by lane (GCC's vector extension: each lane is the IEEE
-/// operation on its own, as the plain code would do it); one AVX-512 register, two AVX2 ones.
-typedef double Lanes __attribute__((vector_size(64)));
-
 /// out[c] = the sum over k of weights[k] rows[k][c], added in k order from 0 (gaussian_smooth's
 /// order for each coordinate), 48 coordinates (16 points) at a time in six independent sums, so
 /// that their additions overlap instead of each waiting for the one before. Multiplications and

@@ -11,8 +11,6 @@ namespace keypose {
 
 namespace {
 
-typedef double Lanes __attribute__((vector_size(64)));  ///< Eight doubles, lane by lane (as in pose_speed_tracks.cpp).
-
 /// out[i] = the sum over k of kernel[k] x[i + k] for i in [0, count), added in k order from 0:
 /// eight outputs at a time, one per lane, each with the plain loop's terms in its order (no
 /// FMA: core builds with -ffp-contract=off), so every clone gives the plain loop's numbers.

@@ -9,3 +9,12 @@
 #else
 #define KEYPOSE_VECTOR_CLONES
 #endif
+
+namespace keypose {
+
+/// Eight doubles, operated on lane by lane (GCC's vector extension: each lane is the IEEE
+/// operation on its own, as the plain code would do it); one AVX-512 register, two AVX2 ones.
+/// The vector kernels write their loops with it, and the clones above compile them per processor.
+typedef double Lanes __attribute__((vector_size(64)));
+
+}  // namespace keypose

@@ -2,7 +2,6 @@
 
 #include <cstdint>
 #include <cstring>
-#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <vector>
@@ -184,7 +183,6 @@ Result<ImportedScene> import_checked(std::string bytes, const std::string& name,
   void* owner = nullptr;
   std::string failure;
   const aiScene* scene = (*backend)->import(bytes, name, allow_disk, &owner, &failure);
-  if (scene != nullptr) out.owner = std::shared_ptr<void>(owner, (*backend)->release);
   if (scene == nullptr) {
     if (failure.size() > 300) failure = failure.substr(0, 300) + "...";
     const bool old_fbx = failure.find("old format version") != std::string::npos;
@@ -194,6 +192,7 @@ Result<ImportedScene> import_checked(std::string bytes, const std::string& name,
                       old_fbx ? "re-export it as FBX 2011 (FBX 7.1) or later, e.g. with Blender"
                               : "the file may be truncated or damaged: does it open in Blender?");
   }
+  out.owner = std::shared_ptr<void>(owner, (*backend)->release);
   if (scene->mRootNode == nullptr) {
     return file_error(ErrorKind::bad_input, name, "the file has no node hierarchy", "it holds no skeleton to read");
   }

@@ -509,13 +509,15 @@ bool TextScanner::numbers_at(std::span<const char* const> starts, std::span<doub
                              std::span<double> divisors) const {
   // Eight or four at a time where the processor can (short_decimals.cpp), the rest one by one.
   const readers_detail::ShortDecimalsAtOnce& at_once = readers_detail::short_decimals_at_once();
-  const std::size_t width = at_once.width;
-  unsigned taken = 0;
-  for (std::size_t k = 0; k < starts.size(); ++k) {
-    if (width > 0 && k % width == 0) {
-      taken = k + width <= starts.size() ? at_once.parse(starts.data() + k, out.data() + k, divisors.data() + k) : 0;
+  std::size_t k = 0;
+  for (; at_once.width > 0 && k + at_once.width <= starts.size(); k += at_once.width) {
+    const unsigned taken = at_once.parse(starts.data() + k, out.data() + k, divisors.data() + k);
+    for (std::size_t lane = 0; lane < at_once.width; ++lane) {
+      if (!((taken >> lane) & 1u) && number_at(starts[k + lane], out[k + lane], divisors[k + lane]) == nullptr)
+        return false;
     }
-    if ((taken >> (width > 0 ? k % width : 0)) & 1u) continue;
+  }
+  for (; k < starts.size(); ++k) {
     if (number_at(starts[k], out[k], divisors[k]) == nullptr) return false;
   }
   return true;
