@@ -117,6 +117,7 @@ set_source_files_properties(readers/assimp_loader.cpp PROPERTIES COMPILE_DEFINIT
 keypose_add_library(methods SOURCES
   methods/body_axes.cpp
   methods/body_events.cpp
+  methods/chord_search.cpp
   methods/convex_hull.cpp
   methods/curve_simplification_method.cpp
   methods/error_splits.cpp

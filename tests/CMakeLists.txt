@@ -87,6 +87,7 @@ target_link_libraries(scene_leak_tests PRIVATE keypose_readers)
 
 keypose_add_test_program(method_tests
   methods/body_axes_test.cpp
+  methods/chord_search_test.cpp
   methods/convex_hull_test.cpp
   methods/curve_simplification_method_test.cpp
   methods/events_method_test.cpp

@@ -10,53 +10,19 @@
 
 namespace keypose {
 
-std::string_view to_string(ChordDistance distance) { return distance == ChordDistance::segment ? "segment" : "time"; }
-
-double chord_distance(const PoseTrajectory& trajectory, std::size_t a, std::size_t b, std::size_t i,
-                      ChordDistance distance) {
-  const std::span<const double> pa = trajectory.pose(a);
-  const std::span<const double> pb = trajectory.pose(b);
-  const std::span<const double> p = trajectory.pose(i);
-  double t = 0;
-  if (distance == ChordDistance::time) {
-    t = b > a ? static_cast<double>(i - a) / static_cast<double>(b - a) : 0.0;
-  } else {
-    double along = 0, length2 = 0;
-    for (std::size_t c = 0; c < p.size(); ++c) {
-      const double v = pb[c] - pa[c];
-      along += (p[c] - pa[c]) * v;
-      length2 += v * v;
-    }
-    t = length2 > 0 ? std::clamp(along / length2, 0.0, 1.0) : 0.0;
-  }
-  double sum = 0;
-  for (std::size_t c = 0; c < p.size(); ++c) {
-    const double r = p[c] - pa[c] - t * (pb[c] - pa[c]);
-    sum += r * r;
-  }
-  return std::sqrt(sum / static_cast<double>(trajectory.point_count));
-}
-
 std::vector<std::size_t> simplify_pose_curve(const PoseTrajectory& trajectory, double epsilon, ChordDistance distance) {
   const std::size_t n = trajectory.pose_count;
   if (n == 0) return {};
   std::vector<bool> is_key(n, false);
   is_key.front() = is_key.back() = true;
+  const ChordSearch search(trajectory);
   // An explicit stack instead of recursion: a trajectory can be split thousands of times deep.
   std::vector<std::pair<std::size_t, std::size_t>> pending = {{0, n - 1}};
   while (!pending.empty()) {
     const auto [a, b] = pending.back();
     pending.pop_back();
     if (b < a + 2) continue;
-    double farthest = -1;
-    std::size_t split = a;
-    for (std::size_t i = a + 1; i < b; ++i) {
-      const double d = chord_distance(trajectory, a, b, i, distance);
-      if (d > farthest) {
-        farthest = d;
-        split = i;
-      }
-    }
+    const auto [split, farthest] = search.farthest(a, b, distance);
     if (!(farthest > epsilon)) continue;
     is_key[split] = true;
     pending.emplace_back(split, b);

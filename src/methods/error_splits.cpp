@@ -14,16 +14,9 @@ struct Segment {
   double distance = -1;      ///< Its distance; -1 for a segment with no interior pose.
 };
 
-Segment measure(const PoseTrajectory& t, std::size_t a, std::size_t b, ChordDistance distance) {
-  Segment s{a, b, a, -1};
-  for (std::size_t i = a + 1; i < b; ++i) {
-    const double d = chord_distance(t, a, b, i, distance);
-    if (d > s.distance) {
-      s.distance = d;
-      s.farthest = i;
-    }
-  }
-  return s;
+Segment measure(const ChordSearch& search, std::size_t a, std::size_t b, ChordDistance distance) {
+  const ChordFarthest f = search.farthest(a, b, distance);
+  return {a, b, f.index, f.distance};
 }
 
 /// Is x to be split after y: farther first, then the earlier segment.
@@ -40,15 +33,16 @@ std::vector<ErrorSplit> split_by_error(const PoseTrajectory& trajectory, double 
   std::vector<ErrorSplit> out;
   const std::size_t n = trajectory.pose_count;
   if (n < 3) return out;
+  const ChordSearch search(trajectory);
   std::priority_queue<Segment, std::vector<Segment>, SplitLater> pending;
-  pending.push(measure(trajectory, 0, n - 1, distance));
+  pending.push(measure(search, 0, n - 1, distance));
   while (!pending.empty() && (!max_splits || out.size() < *max_splits)) {
     const Segment s = pending.top();
     pending.pop();
     if (!(s.distance > epsilon)) break;  // the farthest of all is close enough: so is every other
     out.push_back({s.farthest, s.distance, out.size()});
-    pending.push(measure(trajectory, s.a, s.farthest, distance));
-    pending.push(measure(trajectory, s.farthest, s.b, distance));
+    pending.push(measure(search, s.a, s.farthest, distance));
+    pending.push(measure(search, s.farthest, s.b, distance));
   }
   std::sort(out.begin(), out.end(), [](const ErrorSplit& x, const ErrorSplit& y) { return x.index < y.index; });
   return out;

@@ -11,25 +11,11 @@
 #include <string_view>
 #include <vector>
 
+#include "keypose/methods/chord_search.hpp"
 #include "keypose/methods/keypose_method.hpp"
 #include "keypose/methods/pose_trajectory.hpp"
 
 namespace keypose {
-
-/// What "distance from the chord" means between keys a and b.
-enum class ChordDistance {
-  segment,  ///< To the nearest point of the straight segment from pose a to pose b (the
-            ///< geometric curve simplification of Lim & Thalmann; time plays no part).
-  time,     ///< To the pose linearly interpolated in time, p_a + (i - a)/(b - a) (p_b - p_a):
-            ///< the error of Roberts et al.'s salient poses, so the greedy split is the
-            ///< heuristic counterpart of their optimal selection.
-};
-[[nodiscard]] std::string_view to_string(ChordDistance distance);  ///< "segment" / "time"
-
-/// Distance (RMS over points, length) of pose i from the chord between poses a and b.
-/// Precondition: a <= i <= b < trajectory.pose_count.
-[[nodiscard]] double chord_distance(const PoseTrajectory& trajectory, std::size_t a, std::size_t b, std::size_t i,
-                                    ChordDistance distance);
 
 /// Indices of the keys, ascending, the first and last pose included (a single key for a
 /// single pose, none for none). A segment is split while its farthest pose is strictly farther
