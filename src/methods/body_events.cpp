@@ -194,8 +194,11 @@ struct Builder {
   void apexes(Vec3 up) {
     auto one = [&](std::span<const std::size_t> js, const std::string& name) {
       const std::vector<double> h = height_track(analysis, js, up, sigma);
-      for (const Extremum& e : find_local_extrema(h, ExtremaSelection::both)) {
-        const double p = prominence(h, e);
+      const std::vector<Extremum> extrema = find_local_extrema(h, ExtremaSelection::both);
+      const std::vector<double> heights = prominences(h, extrema);
+      for (std::size_t k = 0; k < extrema.size(); ++k) {
+        const Extremum& e = extrema[k];
+        const double p = heights[k];
         if (p < s.min_apex_bh * bh) continue;
         const bool top = e.kind == ExtremumKind::maximum;
         BodyEvent* added = add(e.index, EventFamily::apex, KeyType::extreme, name + (top ? "_apex" : "_low"), p);

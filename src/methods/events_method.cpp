@@ -80,12 +80,14 @@ bool is_stop_family(EventFamily f) {
 
 std::size_t gap(std::size_t a, std::size_t b) { return a > b ? a - b : b - a; }
 
-/// The event a rough key at `index` goes onto, or nullptr.
+/// The event a rough key at `index` goes onto, or nullptr. `events` are in index order.
 const BodyEvent* placing(const std::vector<const BodyEvent*>& events, std::size_t index, std::size_t window,
                          EventSnap snap) {
   const BodyEvent* best = nullptr;
-  for (const BodyEvent* e : events) {
-    if (gap(e->index, index) > window) continue;
+  const auto from = std::lower_bound(events.begin(), events.end(), index > window ? index - window : 0,
+                                     [](const BodyEvent* e, std::size_t i) { return e->index < i; });
+  for (auto it = from; it != events.end() && (*it)->index <= index + window; ++it) {
+    const BodyEvent* e = *it;
     if (!best) {
       best = e;
       continue;

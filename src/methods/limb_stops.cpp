@@ -57,9 +57,12 @@ std::vector<LimbStop> find_limb_stops(const PoseTrajectory& t, std::span<const B
     std::transform(smooth.begin(), smooth.end(), log_speed.begin(), ln);
     for (std::size_t i = lo; i < hi; ++i) residual.push_back(ln(raw[i]) - log_speed[i]);
     const double min_prominence = s.noise_factor * robust_sigma(residual) * gaussian_noise_gain(sigma);
-    for (const Extremum& e : find_local_extrema(log_speed, ExtremaSelection::minima)) {
+    const std::vector<Extremum> minima = find_local_extrema(log_speed, ExtremaSelection::minima);
+    const std::vector<double> prominence_of = prominences(log_speed, minima);
+    for (std::size_t k = 0; k < minima.size(); ++k) {
+      const Extremum& e = minima[k];
       if (e.index < lo || e.index >= hi) continue;
-      const double p = prominence(log_speed, e);
+      const double p = prominence_of[k];
       if (p >= min_prominence) out.push_back({e.index, limb, smooth[e.index], p});
     }
   }
