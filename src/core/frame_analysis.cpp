@@ -59,11 +59,20 @@ FrameAnalysis::FrameAnalysis(MotionAnalysis& out, const AnalysisOptions& options
   if (keep_speeds_ && first_given_) speeds_.start_at(first_analysed());
 }
 
+namespace {
+constexpr std::size_t most_reserved = std::size_t{1} << 22;  // 9.7 hours at 120 fps; reserved memory is not touched
+}  // namespace
+
 void FrameAnalysis::reserve(std::size_t frames) {
-  constexpr std::size_t most_reserved = std::size_t{1} << 22;  // 9.7 hours at 120 fps; reserved memory is not touched
   frames = std::min(frames, most_reserved);
   out_.gv.reserve(frames);
   if (keep_speeds_) speeds_.reserve(frames);
+}
+
+void FrameAnalysis::reserve_tracks(std::size_t frames) {
+  frames = std::min(frames, most_reserved);
+  reserve(frames);
+  if (keep_tracks_) out_.tracks.reserve(frames * track_values_);
 }
 
 std::size_t FrameAnalysis::wanted() const {

@@ -108,6 +108,10 @@ Result<MotionAnalysis> analyze_motion(FrameSource& source, const AnalysisOptions
     if (read == 0) break;
     fk.compute(values, read);
     const std::size_t block_start = out.frame_count;
+    if (block_start == 0 && read == wanted) {  // room for the rest, as the first block's size tells
+      if (const std::optional<std::size_t> left = source.frames_left_estimate())
+        frames.reserve_tracks(read + *left + *left / 32);
+    }
     if (Status st = frames.add(columns, read); !st) return std::move(st).error();
     for (std::size_t f = 0; f < read; ++f) {
       if (keep.joints) {

@@ -29,6 +29,9 @@ class AmcSource final : public FrameSource {
   const MotionHeader& header() const override { return header_; }
   Result<bool> read_frame(std::span<double> values) override;
   Result<std::size_t> read_frames(std::span<double> values, std::size_t max_frames) override;
+  std::optional<std::size_t> frames_left_estimate() const override {
+    return scanner_->records_left(data_start_, frames_read_);
+  }
   Warnings take_warnings() override { return std::move(warnings_); }
 
  private:
@@ -67,6 +70,7 @@ class AmcSource final : public FrameSource {
   bool previous_order_complete_ = false;       ///< The last frame named every bone that has dofs.
   long long last_number_ = 0;
   std::size_t frames_read_ = 0;
+  std::uint64_t data_start_ = 0;  ///< Where the first frame began (frames_left_estimate).
   bool warned_gap_ = false;
   bool warned_missing_ = false;
 };
@@ -345,6 +349,7 @@ bool AmcSource::fast_frame(std::span<double> values) {
 }
 
 Result<std::size_t> AmcSource::read_frames(std::span<double> values, std::size_t max_frames) {
+  if (frames_read_ == 0) data_start_ = scanner_->offset();
   const std::size_t count = asf_.skeleton.channel_count();
   std::size_t f = 0;
   while (f < max_frames) {

@@ -40,6 +40,9 @@ class BvhSource final : public FrameSource {
   const MotionHeader& header() const override { return header_; }
   Result<bool> read_frame(std::span<double> values) override;
   Result<std::size_t> read_frames(std::span<double> values, std::size_t max_frames) override;
+  std::optional<std::size_t> frames_left_estimate() const override {
+    return scanner_->records_left(data_start_, frames_read_);
+  }
   Warnings take_warnings() override { return std::move(warnings_); }
 
  private:
@@ -74,6 +77,7 @@ class BvhSource final : public FrameSource {
   bool warned_scale_ = false;
 
   std::size_t frames_read_ = 0;
+  std::uint64_t data_start_ = 0;  ///< Where the first frame began (frames_left_estimate).
   bool warned_split_ = false;
   bool warned_shared_line_ = false;
   bool finished_ = false;
@@ -602,6 +606,7 @@ Result<bool> BvhSource::read_frame(std::span<double> values) {
 }
 
 Result<std::size_t> BvhSource::read_frames(std::span<double> values, std::size_t max_frames) {
+  if (frames_read_ == 0) data_start_ = scanner_->offset();
   const std::size_t count = channels_.size();
   if (count == 0) return FrameSource::read_frames(values, max_frames);
   // A frame alone on its line, of plain numbers, is taken in one go; anything else (the end,

@@ -130,6 +130,8 @@ class C3dSource final : public MarkerFrameSource {
     for (int j : joints) offsets_.push_back(point_offsets_[static_cast<std::size_t>(j)]);
   }
   [[nodiscard]] std::size_t values_per_frame() const override { return 3 * offsets_.size(); }
+  /// Exact: the frame count is held to what the file's bytes hold (read_layout).
+  [[nodiscard]] std::optional<std::size_t> frames_left_estimate() const override { return frame_count_ - next_; }
 
   Result<bool> read_frame(std::span<double> values) override {
     Result<std::size_t> got = read_frames(values, 1);

@@ -142,6 +142,8 @@ Result<std::unique_ptr<TextScanner>> TextScanner::open_file(const std::string& p
   Result<int> fd = open_input_file(path, "the file");
   if (!fd) return std::move(fd).error();
   std::unique_ptr<TextScanner> scanner(new TextScanner(path, *fd, chunk_bytes < 64 ? 64 : chunk_bytes));
+  struct stat st {};
+  if (::fstat(*fd, &st) == 0 && S_ISREG(st.st_mode)) scanner->size_ = static_cast<std::uint64_t>(st.st_size);
   return scanner;
 }
 
@@ -151,7 +153,15 @@ std::unique_ptr<TextScanner> TextScanner::from_memory(std::string_view text, std
   scanner->end_ = text.size();
   scanner->buffer_[scanner->end_] = '\0';
   scanner->eof_ = true;
+  scanner->size_ = text.size();
   return scanner;
+}
+
+std::optional<std::size_t> TextScanner::records_left(std::uint64_t since, std::size_t records) const {
+  const std::uint64_t at = offset();
+  if (!size_ || records == 0 || at <= since || *size_ < at) return std::nullopt;
+  const double per_record = static_cast<double>(at - since) / static_cast<double>(records);
+  return static_cast<std::size_t>(static_cast<double>(*size_ - at) / per_record);
 }
 
 bool TextScanner::refill(std::size_t& keep_from) {

@@ -1,5 +1,6 @@
 #include "keypose/readers/text_scanner.hpp"
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -230,6 +231,19 @@ TEST(TextScanner, MissingFileIsAnIoError) {
   auto r = TextScanner::open_file("/nonexistent/keypose.bvh");
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().kind, ErrorKind::io);
+}
+
+TEST(TextScanner, RecordsLeftFollowTheRecordsReadSoFar) {
+  std::string text = "header\n";
+  for (int i = 0; i < 100; ++i) text += "1.5 2.5\n";
+  const std::unique_ptr<TextScanner> s = TextScanner::from_memory(text, "x");
+  s->rest_of_line();
+  const std::uint64_t start = s->offset();
+  EXPECT_FALSE(s->records_left(start, 0).has_value());  // nothing read yet: no size to go by
+  std::array<double, 2> v{};
+  for (int i = 0; i < 10; ++i) ASSERT_TRUE(s->numbers_on_next_line(v));
+  ASSERT_TRUE(s->records_left(start, 10).has_value());
+  EXPECT_NEAR(double(*s->records_left(start, 10)), 90, 1);
 }
 
 }  // namespace

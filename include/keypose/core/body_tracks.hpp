@@ -114,6 +114,7 @@ class BodyTracks {
 
   /// Appends one frame: columns().size() x 3 coordinates.
   void append(std::span<const double> row) { positions_.insert(positions_.end(), row.begin(), row.end()); }
+  void reserve(std::size_t values) { positions_.reserve(values); }
 
  private:
   std::vector<BodyTrack> columns_;

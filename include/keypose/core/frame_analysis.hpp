@@ -32,6 +32,9 @@ class FrameAnalysis {
   /// Room for `frames` frames (a header's count: a hint, capped), so that the kept tracks are
   /// not moved as they grow.
   void reserve(std::size_t frames);
+  /// Room for `frames` frames of the kept tracks too: from an estimate bounded by the file's
+  /// size (FrameSource::frames_left_estimate), not a header's word, as they are large.
+  void reserve_tracks(std::size_t frames);
   /// How many frames to read next (at most block_frames): fewer near options.end, 0 past it.
   [[nodiscard]] std::size_t wanted() const;
   /// The next `frames` frames: columns[3 c + a][f] is coordinate a of column c (the points,

@@ -87,6 +87,10 @@ class FrameSource {
     return f;
   }
 
+  /// How many frames are still to read, estimated from what is left of the file: a hint for
+  /// reserving memory (it may be wrong either way), or nullopt.
+  [[nodiscard]] virtual std::optional<std::size_t> frames_left_estimate() const { return std::nullopt; }
+
   /// Warnings gathered so far (header and frames read); the source keeps no copy.
   virtual Warnings take_warnings() = 0;
 };

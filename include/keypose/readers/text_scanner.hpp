@@ -272,6 +272,10 @@ class TextScanner {
   [[nodiscard]] int line() const { return line_; }
   /// Bytes consumed so far.
   [[nodiscard]] std::uint64_t offset() const { return buffer_offset_ + pos_; }
+  /// How many more records of the mean size of the `records` read since offset `since` the
+  /// input holds, when its size is known (a regular file, a text in memory): a hint for
+  /// reserving memory, never a count to trust.
+  [[nodiscard]] std::optional<std::size_t> records_left(std::uint64_t since, std::size_t records) const;
 
   /// Errors at the next byte and at the last token. Once the scanner has met a word or line
   /// longer than max_token_bytes (core/limits.hpp), both give that instead: the input ended there.
@@ -357,6 +361,7 @@ class TextScanner {
 
   std::string name_;
   int fd_ = -1;
+  std::optional<std::uint64_t> size_;  ///< The input's bytes, when known.
   /// Bytes after the sentinel that may be read (parse_plain_decimal_padded reads 8 at a time,
   /// numbers_on_line 64).
   static constexpr std::size_t padding = 64;
