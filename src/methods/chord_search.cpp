@@ -63,21 +63,27 @@ double chord_distance(const PoseTrajectory& trajectory, std::size_t a, std::size
 }
 
 ChordSearch::ChordSearch(const PoseTrajectory& trajectory) : trajectory_(trajectory) {
-  const std::size_t dim = trajectory.dimension(), blocks = trajectory.pose_count / block_poses;
-  centres_.assign(blocks * dim, 0.0);
-  radii_.assign(blocks, 0.0);
+  const std::size_t dim = trajectory.dimension();
   double largest = 0;
   for (double x : trajectory.coordinates) largest = std::max(largest, std::abs(x));
   absolute_slack_ = bound_slack * largest * std::sqrt(static_cast<double>(dim));
-  for (std::size_t k = 0; k < blocks; ++k) {
-    double* centre = centres_.data() + k * dim;
-    for (std::size_t i = k * block_poses; i < (k + 1) * block_poses; ++i) {
-      const double* p = trajectory.coordinates.data() + i * dim;
-      for (std::size_t c = 0; c < dim; ++c) centre[c] += p[c];
+  for (std::size_t poses = block_poses; poses <= trajectory.pose_count; poses *= block_poses) {
+    Level level;
+    level.poses = poses;
+    const std::size_t units = trajectory.pose_count / poses;
+    level.centres.assign(units * dim, 0.0);
+    level.radii.assign(units, 0.0);
+    for (std::size_t k = 0; k < units; ++k) {
+      double* centre = level.centres.data() + k * dim;
+      for (std::size_t i = k * poses; i < (k + 1) * poses; ++i) {
+        const double* p = trajectory.coordinates.data() + i * dim;
+        for (std::size_t c = 0; c < dim; ++c) centre[c] += p[c];
+      }
+      for (std::size_t c = 0; c < dim; ++c) centre[c] /= static_cast<double>(poses);
+      for (std::size_t i = k * poses; i < (k + 1) * poses; ++i)
+        level.radii[k] = std::max(level.radii[k], euclidean(trajectory.coordinates.data() + i * dim, centre, dim));
     }
-    for (std::size_t c = 0; c < dim; ++c) centre[c] /= static_cast<double>(block_poses);
-    for (std::size_t i = k * block_poses; i < (k + 1) * block_poses; ++i)
-      radii_[k] = std::max(radii_[k], euclidean(trajectory.coordinates.data() + i * dim, centre, dim));
+    levels_.push_back(std::move(level));
   }
 }
 
@@ -86,58 +92,63 @@ ChordFarthest ChordSearch::farthest(std::size_t a, std::size_t b, ChordDistance 
   if (b < a + 2) return out;
   const PoseTrajectory& t = trajectory_;
   const std::size_t dim = t.dimension();
-  auto scan = [&](std::size_t from, std::size_t to) {  // poses [from, to), every one
-    for (std::size_t i = from; i < to; ++i) {
-      const double d = chord_distance(t, a, b, i, distance);
-      if (d > out.distance || (d == out.distance && i < out.index)) out = {i, d};
-    }
-  };
-  // Whole blocks inside (a, b); the poses before and after them are scanned.
-  const std::size_t first_block = (a + 1 + block_poses - 1) / block_poses, end_block = b / block_poses;
-  if (end_block <= first_block + 1) {
-    scan(a + 1, b);
-    return out;
-  }
-  scan(a + 1, first_block * block_poses);
-  scan(end_block * block_poses, b);
-
   const double* pa = t.coordinates.data() + a * dim;
   const double* pb = t.coordinates.data() + b * dim;
-  std::vector<double> v(dim);
+  std::vector<double> v(dim), at(dim);
   double length2 = 0;
   for (std::size_t c = 0; c < dim; ++c) {
     v[c] = pb[c] - pa[c];
     length2 += v[c] * v[c];
   }
-  std::vector<double> at(dim);
   auto chord_at = [&](std::size_t i) {  // the time chord's pose at i
     const double u = static_cast<double>(i - a) / static_cast<double>(b - a);
     for (std::size_t c = 0; c < dim; ++c) at[c] = pa[c] + u * v[c];
     return at.data();
   };
   const double per_point = 1.0 / std::sqrt(static_cast<double>(t.point_count));
-  bounds_.resize(end_block - first_block);
-  std::size_t widest = 0;
-  for (std::size_t k = first_block; k < end_block; ++k) {
-    const double* centre = centres_.data() + k * dim;
+  // The largest chord_distance() any pose of unit k of `level` can have.
+  auto bound = [&](const Level& level, std::size_t k) {
+    const double* centre = level.centres.data() + k * dim;
     double reach = 0;
     if (distance == ChordDistance::time) {
-      reach = euclidean(centre, chord_at(k * block_poses), dim);
-      reach = std::max(reach, euclidean(centre, chord_at((k + 1) * block_poses - 1), dim));
+      reach = euclidean(centre, chord_at(k * level.poses), dim);
+      reach = std::max(reach, euclidean(centre, chord_at((k + 1) * level.poses - 1), dim));
     } else {
       reach = to_segment(centre, pa, v.data(), length2, dim);
     }
-    double& bound = bounds_[k - first_block];
-    bound = ((reach + radii_[k]) * (1 + bound_slack) + absolute_slack_) * per_point;
-    if (bound > bounds_[widest]) widest = k - first_block;
-  }
-  // The block that may hold the farthest pose first, then the others in order, each read only
-  // when its bound reaches the farthest distance found.
-  scan((first_block + widest) * block_poses, (first_block + widest + 1) * block_poses);
-  for (std::size_t k = first_block; k < end_block; ++k) {
-    if (k - first_block == widest || bounds_[k - first_block] < out.distance) continue;
-    scan(k * block_poses, (k + 1) * block_poses);
-  }
+    return ((reach + level.radii[k]) * (1 + bound_slack) + absolute_slack_) * per_point;
+  };
+  auto scan = [&](std::size_t from, std::size_t to) {  // poses [from, to), every one
+    for (std::size_t i = from; i < to; ++i) {
+      const double d = chord_distance(t, a, b, i, distance);
+      if (d > out.distance || (d == out.distance && i < out.index)) out = {i, d};
+    }
+  };
+  // Poses [from, to) of (a, b): the whole units of level L inside them, the unit that may hold
+  // the farthest pose first, then the others in order, each read (at the level below) only when
+  // its bound reaches the farthest distance found; the poses beside them at the level below.
+  auto visit = [&](auto& self, std::size_t level, std::size_t from, std::size_t to) -> void {
+    if (level == 0) return scan(from, to);
+    const Level& l = levels_[level - 1];
+    const std::size_t first = (from + l.poses - 1) / l.poses, end = to / l.poses;
+    if (end <= first + 1) return self(self, level - 1, from, to);
+    self(self, level - 1, from, first * l.poses);
+    self(self, level - 1, end * l.poses, to);
+    std::vector<double>& bounds = bounds_[level - 1];
+    bounds.resize(end - first);
+    std::size_t widest = 0;
+    for (std::size_t k = first; k < end; ++k) {
+      bounds[k - first] = bound(l, k);
+      if (bounds[k - first] > bounds[widest]) widest = k - first;
+    }
+    self(self, level - 1, (first + widest) * l.poses, (first + widest + 1) * l.poses);
+    for (std::size_t k = first; k < end; ++k) {
+      if (k - first != widest && !(bounds[k - first] < out.distance))
+        self(self, level - 1, k * l.poses, (k + 1) * l.poses);
+    }
+  };
+  bounds_.resize(levels_.size());
+  visit(visit, levels_.size(), a + 1, b);
   return out;
 }
 

@@ -4,13 +4,14 @@
 // Scanning every pose of a segment reads the whole trajectory again for every split, and on a
 // long periodic take the splits are lopsided (the farthest pose of a long segment is often near
 // one of its ends), so the scans add up to hundreds of passes over memory. ChordSearch keeps a
-// bounding sphere (centre and radius) of every block of consecutive poses: a pose's distance from
-// the chord is at most its block centre's largest distance from the chord's part over the block
-// plus the block's radius (the triangle inequality; the distance to a line or a segment is
-// 1-Lipschitz, and a time chord moves along a straight line as i does, so over a block its
-// distance from the centre is largest at a block end). Blocks whose bound is below the farthest
-// distance found so far are not read. The answer is exact: the same pose and the same distance,
-// to the last bit, as scanning every pose with chord_distance().
+// bounding sphere (centre and radius) of every unit of 16 consecutive poses, of every 16 such
+// units, and so on up: a pose's distance from the chord is at most its unit centre's largest
+// distance from the chord's part over the unit plus the unit's radius (the triangle inequality;
+// the distance to a line or a segment is 1-Lipschitz, and a time chord moves along a straight
+// line as i does, so over a unit its distance from the centre is largest at a unit end). Units
+// whose bound is below the farthest distance found so far are not read. The answer is exact:
+// the same pose and the same distance, to the last bit, as scanning every pose with
+// chord_distance().
 #pragma once
 
 #include <cstddef>
@@ -52,11 +53,16 @@ class ChordSearch {
   [[nodiscard]] ChordFarthest farthest(std::size_t a, std::size_t b, ChordDistance distance) const;
 
  private:
+  /// Bounding spheres of units of `poses` consecutive poses (16, 256, 4096 ...).
+  struct Level {
+    std::size_t poses = 0;
+    std::vector<double> centres;  ///< Unit k's mean pose, units x 3J.
+    std::vector<double> radii;    ///< Unit k's largest distance of a pose from its centre (Euclidean, 3J).
+  };
   const PoseTrajectory& trajectory_;
-  std::vector<double> centres_;  ///< Block k's mean pose, blocks x 3J.
-  std::vector<double> radii_;    ///< Block k's largest distance of a pose from its centre (Euclidean, 3J).
-  double absolute_slack_ = 0;    ///< Added to every bound (chord_search.cpp).
-  mutable std::vector<double> bounds_;
+  std::vector<Level> levels_;
+  double absolute_slack_ = 0;                        ///< Added to every bound (chord_search.cpp).
+  mutable std::vector<std::vector<double>> bounds_;  ///< Per level, farthest()'s scratch.
 };
 
 }  // namespace keypose
