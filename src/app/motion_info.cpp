@@ -1,5 +1,6 @@
 #include "keypose/app/motion_info.hpp"
 
+#include <algorithm>
 #include <map>
 
 #include <fmt/format.h>
@@ -41,6 +42,13 @@ std::string wrapped(const std::vector<std::string>& words, std::size_t indent) {
   return out + line;
 }
 
+/// The events as they happened (a file groups them by label and side), equal times in file order.
+std::vector<TakeEvent> in_time_order(std::vector<TakeEvent> events) {
+  std::stable_sort(events.begin(), events.end(),
+                   [](const TakeEvent& x, const TakeEvent& y) { return x.time < y.time; });
+  return events;
+}
+
 /// A marker file's points, events and gaps, for `info`.
 std::string markers_text(const MotionAnalysis& a) {
   const MarkerTakeSummary& m = *a.markers;
@@ -69,7 +77,7 @@ std::string markers_text(const MotionAnalysis& a) {
   text += "  marker set " + (m.marker_set.empty() ? std::string("none recognised") : m.marker_set) +
           (m.subject.empty() ? std::string() : ", subject " + m.subject) + "\n";
   text += fmt::format("  events     {}\n", m.take.events.size());
-  for (const TakeEvent& e : m.take.events) {
+  for (const TakeEvent& e : in_time_order(m.take.events)) {
     text += fmt::format("    {:<14} {:<8} {:8.3f} s  frame {}\n", e.label, e.context, e.time,
                         m.take.frame_of(e.time, a.header.frame_time));
   }
@@ -121,7 +129,7 @@ Json motion_info_json(const MotionAnalysis& a, const InputSettings& input) {
       points.push_back(std::move(e));
     }
     Json events = Json::array();
-    for (const TakeEvent& e : a.markers->take.events) {
+    for (const TakeEvent& e : in_time_order(a.markers->take.events)) {
       events.push_back({{"label", e.label},
                         {"context", e.context},
                         {"subject", e.subject},

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <set>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -152,6 +154,19 @@ TEST_F(MarkerCli, ThePlugInGaitWalkAndTheCmuTakeMapAllSixteenPoints) {
   for (const json& m : p["body_points"]["mapping"]) EXPECT_EQ(m["source"], "marker set") << m;
   EXPECT_EQ(p["markers"]["events"], 12);
   EXPECT_EQ(p["up"]["axis"], "+Z");
+  // info lists the lab's events as they happened (the file groups them by label and side).
+  const test::CliRun info = run("info '" + folder + "/pig/PiG_Motion-FlatFoot-Full.c3d' --format json");
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const json events = json::parse(info.out)["markers"]["file_events"];
+  ASSERT_EQ(events.size(), 12u);
+  std::set<std::string> sides;
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    sides.insert(events[i]["context"].get<std::string>() + " " + events[i]["label"].get<std::string>());
+    if (i > 0) {
+      EXPECT_LE(events[i - 1]["time"].get<double>(), events[i]["time"].get<double>()) << i;
+    }
+  }
+  EXPECT_GE(sides.size(), 4u);  // left and right, strikes and offs, interleaved in time
   EXPECT_TRUE(p["body_check"]["upright_biped"].get<bool>());
 
   const test::CliRun cmu = run("extract '" + folder + "/cmu/85_02.c3d' --format json");
