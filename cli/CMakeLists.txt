@@ -3,7 +3,7 @@ add_library(keypose_cli_support STATIC
   batch_summary.cpp
   command_options.cpp
   output.cpp
-  picture_batch.cpp
+  picture_command.cpp
   progress_bar.cpp
   setting_options.cpp
   command_curve.cpp

@@ -1,63 +1,13 @@
 // keypose sheet: a contact sheet of stick figures, one per keypose, as PNG or SVG.
-#include <cstdio>
+#include <memory>
 
-#include "command_options.hpp"
 #include "commands.hpp"
-#include "keypose/app/pictures.hpp"
-#include "keypose/core/printable_text.hpp"
-#include "keypose/render/image_format.hpp"
-#include "output.hpp"
-#include "picture_batch.hpp"
+#include "picture_command.hpp"
 
 namespace keypose::cli {
 
-namespace {
-
-struct SheetCommand {
-  std::vector<std::string> files;
-  std::string output;
-  InputOptions input;
-  MethodOptions methods;
-  SettingOptions<PictureSettings> picture_options{picture_settings_table()};
-  SettingOptions<BatchSettings> batch_options{batch_settings_table()};
-
-  int run() const {
-    Result<InputSettings> input_settings = input.settings();
-    if (!input_settings) return fail(input_settings.error());
-    Result<PictureSettings> picture = picture_options.settings();
-    if (!picture) return fail(picture.error());
-    Result<BatchSettings> batch = batch_options.settings();
-    if (!batch) return fail(batch.error());
-    Result<std::unique_ptr<KeyposeMethod>> method = methods.method();
-    PictureBatchOptions options;
-    options.kind = PictureKind::contact_sheet;
-    options.picture = *picture;
-    if (std::optional<int> code = run_if_picture_batch(files, output, *batch, options, *input_settings, method)) {
-      return *code;
-    }
-    if (Result<ImageFormat> format = image_format_for_path(output); !format) return fail(format.error());
-    if (!method) return fail(method.error());
-    Result<DrawnPicture> drawn = draw_motion_sheet(files.front(), *input_settings, **method, *picture, output);
-    if (!drawn) return fail(drawn.error());
-    print_warnings(drawn->warnings);
-    if (stdout_is_terminal()) {
-      const std::vector<std::string>& written = drawn->files;
-      if (written.size() == 1) {
-        std::printf("written: %s (%zu keyposes)\n", printable_name(output).c_str(), drawn->keyposes);
-      } else {
-        std::printf("written: %s ... %s (%zu keyposes, %zu pages of at most %zu)\n",
-                    printable_name(written.front()).c_str(), printable_name(written.back()).c_str(), drawn->keyposes,
-                    written.size(), picture->per_page);
-      }
-    }
-    return exit_ok;
-  }
-};
-
-}  // namespace
-
 void add_sheet_command(CLI::App& app, CommandRunner& selected) {
-  auto command = std::make_shared<SheetCommand>();
+  auto command = std::make_shared<PictureCommand>();
   CLI::App* sub = app.add_subcommand(
       "sheet", "Draw one stick figure per keypose extract finds (same flags), as a PNG or SVG contact sheet");
   add_motion_files_argument(*sub, command->files, "every motion below them drawn into --output-dir");
@@ -68,7 +18,7 @@ void add_sheet_command(CLI::App& app, CommandRunner& selected) {
   command->batch_options.add_to(*sub, {"output_dir", "format", "jobs", "quiet"});
   command->input.add_to(*sub);
   command->methods.add_to(*sub);
-  sub->callback([command, &selected] { selected = [command] { return command->run(); }; });
+  sub->callback([command, &selected] { selected = [command] { return command->run(PictureKind::contact_sheet); }; });
 }
 
 }  // namespace keypose::cli

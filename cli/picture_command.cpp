@@ -1,6 +1,12 @@
-#include "picture_batch.hpp"
+#include "picture_command.hpp"
+
+#include <cstdio>
 
 #include <fmt/format.h>
+
+#include "keypose/app/pictures.hpp"
+#include "keypose/core/printable_text.hpp"
+#include "keypose/render/image_format.hpp"
 
 #include "batch_summary.hpp"
 #include "output.hpp"
@@ -8,6 +14,10 @@
 
 namespace keypose::cli {
 
+namespace {
+
+/// Checks the batch settings against `output` (-o, for one motion) and `files`; runs the batch
+/// when it is one and returns its exit code; nullopt when the command is for one motion.
 std::optional<int> run_if_picture_batch(const std::vector<std::string>& files, const std::string& output,
                                         const BatchSettings& batch, PictureBatchOptions options,
                                         const InputSettings& input,
@@ -45,6 +55,42 @@ std::optional<int> run_if_picture_batch(const std::vector<std::string>& files, c
                                  batch.output_dir, s.files, s.seconds);
   return finish_batch(std::move(text), batch_notes(skipped, s.stale_removed), s.repeated_warnings, s.failures,
                       batch.quiet);
+}
+
+}  // namespace
+
+int PictureCommand::run(PictureKind kind) const {
+  Result<InputSettings> input_settings = input.settings();
+  if (!input_settings) return fail(input_settings.error());
+  Result<PictureSettings> picture = picture_options.settings();
+  if (!picture) return fail(picture.error());
+  Result<BatchSettings> batch = batch_options.settings();
+  if (!batch) return fail(batch.error());
+  Result<std::unique_ptr<KeyposeMethod>> method = methods.method();
+  PictureBatchOptions options;
+  options.kind = kind;
+  options.picture = *picture;
+  if (std::optional<int> code = run_if_picture_batch(files, output, *batch, options, *input_settings, method)) {
+    return *code;
+  }
+  if (Result<ImageFormat> format = image_format_for_path(output); !format) return fail(format.error());
+  if (!method) return fail(method.error());
+  Result<DrawnPicture> drawn = kind == PictureKind::curve_plot
+                                   ? draw_motion_curve(files.front(), *input_settings, **method, *picture, output)
+                                   : draw_motion_sheet(files.front(), *input_settings, **method, *picture, output);
+  if (!drawn) return fail(drawn.error());
+  print_warnings(drawn->warnings);
+  if (stdout_is_terminal()) {
+    const std::vector<std::string>& written = drawn->files;
+    if (written.size() <= 1) {
+      std::printf("written: %s (%zu keyposes)\n", printable_name(output).c_str(), drawn->keyposes);
+    } else {
+      std::printf("written: %s ... %s (%zu keyposes, %zu pages of at most %zu)\n",
+                  printable_name(written.front()).c_str(), printable_name(written.back()).c_str(), drawn->keyposes,
+                  written.size(), picture->per_page);
+    }
+  }
+  return exit_ok;
 }
 
 }  // namespace keypose::cli
