@@ -53,6 +53,9 @@ class TrcSource final : public MarkerFrameSource {
   void select_joints(std::span<const int> joints) override { selection_.assign(joints.begin(), joints.end()); }
 
   Result<bool> read_frame(std::span<double> values) override;
+  [[nodiscard]] std::optional<std::size_t> frames_left_estimate() const override {
+    return scanner_->records_left(data_start_, rows_);
+  }
   [[nodiscard]] std::size_t values_per_frame() const override {
     return selection_.empty() ? skeleton_.channel_count() : 3 * selection_.size();
   }
@@ -80,6 +83,7 @@ class TrcSource final : public MarkerFrameSource {
   std::vector<double> row_;     ///< Every marker of a row, when some are selected.
   std::size_t markers_ = 0;
   std::size_t rows_ = 0, rows_with_more_ = 0;
+  std::uint64_t data_start_ = 0;  ///< Where the first row began (frames_left_estimate).
   std::optional<std::size_t> declared_rows_;
   int line_ = 0;
   bool ended_ = false;
@@ -222,6 +226,7 @@ Result<bool> TrcSource::read_frame(std::span<double> out) {
   const std::span<double> values = selection_.empty() ? out : std::span<double>(row_);
   std::string_view line;
   if (ended_) return false;
+  if (rows_ == 0) data_start_ = scanner_->offset();
   if (!next_line(line)) {
     finish();
     return false;
