@@ -43,6 +43,7 @@ struct ChordFarthest {
   double distance = -1;   ///< chord_distance() of it; -1 when no pose lies between a and b.
 };
 
+/// farthest() writes scratch space of its own: one search per thread.
 class ChordSearch {
  public:
   /// Reads the trajectory once; it must outlive the search and not change.
