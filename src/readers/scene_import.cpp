@@ -78,8 +78,10 @@ std::uint64_t read_le(const std::string& bytes, std::size_t at, int size) {
 }
 
 /// Deepest record nesting of a binary FBX, following the record headers without trusting
-/// them: where they make no sense the walk stops and Assimp reports the damage.
-int binary_fbx_depth(const std::string& bytes) {
+/// them: where they make no sense the walk stops and Assimp reports the damage, except for a
+/// record whose properties run past its end, on which Assimp 5.2.5's pointer arithmetic
+/// overflows and an assertion aborts the process: `problem` says so.
+int binary_fbx_depth(const std::string& bytes, std::optional<std::string>& problem) {
   constexpr std::size_t header = 27;
   if (bytes.size() < header) return 0;
   const auto version = static_cast<std::uint32_t>(read_le(bytes, 23, 4));
@@ -104,7 +106,11 @@ int binary_fbx_depth(const std::string& bytes) {
     const std::uint64_t name_length = static_cast<unsigned char>(bytes[pos + 3 * static_cast<std::size_t>(word)]);
     if (end == 0 || end > bytes.size() || end <= pos) break;
     const std::uint64_t content = pos + record_header + name_length + prop_length;
-    if (content > end || prop_length > bytes.size()) break;
+    if (content > end || prop_length > bytes.size()) {
+      problem = fmt::format("the record at byte {} says its properties take {} bytes, past its end at byte {}", pos,
+                            prop_length, end);
+      break;
+    }
     if (content < end) {
       if (end - content < sentinel) break;
       ends.push_back(end);
@@ -164,7 +170,8 @@ Result<ImportedScene> import_checked(std::string bytes, const std::string& name,
     }
   }
   const std::string_view json = format == SceneFormat::glb ? chunks.json : std::string_view(bytes);
-  const int depth = format == SceneFormat::fbx_binary  ? binary_fbx_depth(bytes)
+  std::optional<std::string> record_problem;
+  const int depth = format == SceneFormat::fbx_binary  ? binary_fbx_depth(bytes, record_problem)
                     : format == SceneFormat::fbx_ascii ? text_depth(bytes, false)
                                                        : text_depth(json, true);
   if (depth > scene_max_nesting) {
@@ -172,6 +179,7 @@ Result<ImportedScene> import_checked(std::string bytes, const std::string& name,
                       fmt::format("the file nests its structure more than {} levels deep", scene_max_nesting),
                       "exporters write less than 10 levels: the file is damaged or was not written by a DCC tool");
   }
+  if (record_problem) return file_error(ErrorKind::bad_input, name, *record_problem, "the file is damaged");
   if (format == SceneFormat::fbx_ascii) {
     if (const std::optional<std::string> problem = ascii_fbx_syntax_problem(bytes)) {
       return file_error(ErrorKind::bad_input, name, *problem,

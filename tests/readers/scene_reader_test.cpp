@@ -473,6 +473,31 @@ TEST(SceneErrors, TruncatedAndCorruptFilesAreErrorsNotCrashes) {
   EXPECT_EQ(missing.error().kind, ErrorKind::io);
 }
 
+TEST(SceneErrors, ABinaryFbxRecordWhosePropertiesRunPastItsEndIsRefusedBeforeAssimpSeesIt) {
+  // Assimp 5.2.5 adds the property length to a pointer; a huge one wraps round and an assertion
+  // aborts the process (found by fuzz_scene; the file is fuzz/regressions/scene/).
+  std::string bytes = std::string("Kaydara FBX Binary  ") + '\0' + '\x1a' + '\0';
+  auto u32 = [&](std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) bytes += static_cast<char>((v >> (8 * i)) & 0xFF);
+  };
+  auto u64 = [&](std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) bytes += static_cast<char>((v >> (8 * i)) & 0xFF);
+  };
+  u32(7700);
+  u64(27 + 25 + 1 + 5);  // the record's end: its header, the name "P" and one 32-bit property
+  u64(1);
+  u64(~std::uint64_t{0} - 1000);  // the property list's length
+  bytes += '\x01';
+  bytes += "PI";
+  u32(5);
+  bytes += std::string(25 + 160, '\0');  // the null record and padding
+  Result<Motion> m = read_bytes(bytes, "damaged.fbx");
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(m.error().kind, ErrorKind::bad_input);
+  EXPECT_NE(m.error().message.find("the record at byte 27 says its properties take"), std::string::npos)
+      << m.error().to_string();
+}
+
 TEST(SceneErrors, FbxOlderThan2011IsRefusedWithTheWayOut) {
   std::vector<test::FbxRecord> records = test::fbx_records(test::humanoid());
   records[0].children[1].values = {std::int32_t{6100}};  // FBXHeaderExtension / FBXVersion
